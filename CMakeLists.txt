@@ -17,7 +17,8 @@ add_library(dsph_core STATIC
   src/dsph_cell_list.cpp
   src/dsph_operators.cpp
   src/dsph_particle_set.cpp
-  src/dsph_materials.cpp)
+  src/dsph_materials.cpp
+  src/dsph_sph.cpp)
 target_include_directories(dsph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dsph_core PUBLIC Eigen3::Eigen)
 target_compile_options(dsph_core PRIVATE -Wall -Wextra)

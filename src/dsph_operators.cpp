@@ -89,34 +89,37 @@ void KeyPointSearch::offer(int index, double distance_squared, std::int64_t id)
 
 namespace {
 
-// The sums of method.md over one set of particles (S_i or D_i).
-template <int D>
+// The sums of method.md over one set of particles (S_i or D_i), for NF sampled fields at
+// once: the fields share every kernel value, so a velocity gradient costs one pass.
+template <int D, int NF>
 struct SetSums {
   using Vec = Eigen::Matrix<double, D, 1>;
   using Mat = Eigen::Matrix<double, D, D>;
+  using Fields = Eigen::Matrix<double, NF, 1>;
+  using Grads = Eigen::Matrix<double, D, NF>;  // column c: a gradient sum of field c
   int count = 0;
-  double w = 0.0;            // sum W V
-  double fw = 0.0;           // sum f W V
-  Vec g = Vec::Zero();       // sum grad W V
-  Vec fg = Vec::Zero();      // sum f grad W V (ISPH gradient)
-  Vec dg = Vec::Zero();      // sum (f_j - f_i) grad W V
-  Mat moment = Mat::Zero();  // M = sum V grad W (x_j - x_i)^T
+  double w = 0.0;              // sum W V
+  Fields fw = Fields::Zero();  // sum f W V
+  Vec g = Vec::Zero();         // sum grad W V
+  Grads fg = Grads::Zero();    // sum f grad W V (ISPH gradient)
+  Grads dg = Grads::Zero();    // sum (f_j - f_i) grad W V
+  Mat moment = Mat::Zero();    // M = sum V grad W (x_j - x_i)^T
 
-  void add_self(double w0_volume, double fi)
+  void add_self(double w0_volume, const Fields& fi)
   {
     ++count;
     w += w0_volume;
     fw += fi * w0_volume;
   }
 
-  void add(double wv, const Vec& gradv, const Vec& xji, double fj, double fi)
+  void add(double wv, const Vec& gradv, const Vec& xji, const Fields& fj, const Fields& fi)
   {
     ++count;
     w += wv;
     fw += fj * wv;
     g += gradv;
-    fg += fj * gradv;
-    dg += (fj - fi) * gradv;
+    fg += gradv * fj.transpose();
+    dg += gradv * (fj - fi).transpose();
     moment += gradv * xji.transpose();
   }
 
@@ -146,36 +149,43 @@ bool is_solvable(const Eigen::Matrix<double, D, D>& moment, int count)
   return sigma(D - 1) / sigma(0) >= kMinReciprocalCondition;
 }
 
-template <int D>
-void store_gradient(const Eigen::Matrix<double, D, 1>& grad, Approximation& out)
-{
-  for (int a = 0; a < D; ++a) out.grad[a] = grad(a);
-}
+// The result for NF fields: values and gradients (grad(a, c) = d f_c / d x_a).
+template <int D, int NF>
+struct FieldsResult {
+  Eigen::Matrix<double, NF, 1> f;
+  Eigen::Matrix<double, D, NF> grad;
+  bool interface = false;
+  bool fallback = false;
+};
 
-template <int D>
-void cspm(const SetSums<D>& all, double fi, Approximation& out)
+template <int D, int NF>
+void cspm(const SetSums<D, NF>& all, const Eigen::Matrix<double, NF, 1>& fi, FieldsResult<D, NF>& out)
 {
   if (all.w > 0.0 && is_solvable<D>(all.moment, all.count)) {
     out.f = all.fw / all.w;
-    store_gradient<D>(all.moment.partialPivLu().solve(all.dg), out);
+    out.grad = all.moment.partialPivLu().solve(all.dg);
   } else {
     out.fallback = true;
     out.f = fi;
-    out.grad = {0.0, 0.0, 0.0};
+    out.grad.setZero();
   }
 }
 
-template <int D>
-Approximation approximate_in(const CubicSplineKernel& kernel, Method method, const ParticleView& p, int i,
-                             const int* candidates, int n_candidates, int key)
+// The one implementation of method.md's operators; `f` holds NF values per particle at
+// f[stride * j + c].
+template <int D, int NF>
+FieldsResult<D, NF> approximate_in(const CubicSplineKernel& kernel, Method method, const ParticleView& p,
+                                   const double* f, int stride, int i, const int* candidates, int n_candidates, int key)
 {
   using Vec = Eigen::Matrix<double, D, 1>;
+  using Fields = Eigen::Matrix<double, NF, 1>;
+  const auto field_at = [&](int j) { return Fields(Eigen::Map<const Fields>(f + static_cast<long>(stride) * j)); };
   const double* xi = p.x + 3 * i;
-  const double fi = p.f[i];
+  const Fields fi = field_at(i);
   const int mi = p.material[i];
   const double cutsq = kernel.support() * kernel.support();
 
-  SetSums<D> same, foreign;
+  SetSums<D, NF> same, foreign;
   same.add_self(kernel.value(0.0) * p.volume[i], fi);
   for (int n = 0; n < n_candidates; ++n) {
     const int j = candidates[n];
@@ -190,28 +200,28 @@ Approximation approximate_in(const CubicSplineKernel& kernel, Method method, con
     const double wv = kernel.value(r) * vj;
     // grad_i W_ij = dW/dr x_ij / r; coincident particles contribute no gradient.
     const Vec gradv = r > 0.0 ? Vec((kernel.derivative(r) * vj / r) * xij) : Vec(Vec::Zero());
-    (p.material[j] == mi ? same : foreign).add(wv, gradv, -xij, p.f[j], fi);
+    (p.material[j] == mi ? same : foreign).add(wv, gradv, -xij, field_at(j), fi);
   }
 
-  Approximation out;
+  FieldsResult<D, NF> out;
   out.interface = foreign.count > 0;
-  SetSums<D> all = same;
+  SetSums<D, NF> all = same;
   all += foreign;
 
   switch (method) {
     case Method::isph:
       out.f = all.fw;
-      store_gradient<D>(all.fg, out);
+      out.grad = all.fg;
       return out;
-    case Method::cspm: cspm<D>(all, fi, out); return out;
+    case Method::cspm: cspm<D, NF>(all, fi, out); return out;
     case Method::dsph: break;
   }
   if (!out.interface) {
-    cspm<D>(all, fi, out);
+    cspm<D, NF>(all, fi, out);
     return out;
   }
   if (!(same.w > 0.0) || !is_solvable<D>(same.moment, same.count)) {
-    cspm<D>(all, fi, out);
+    cspm<D, NF>(all, fi, out);
     out.fallback = true;
     return out;
   }
@@ -219,12 +229,39 @@ Approximation approximate_in(const CubicSplineKernel& kernel, Method method, con
   if (key < 0) {
     // x_k = x_j: the foreign terms cancel, leaving CSPM over the same material.
     out.f = same.fw / same.w;
-    store_gradient<D>(lu.solve(same.dg), out);
+    out.grad = lu.solve(same.dg);
   } else {
-    const double fk = p.f[key];
+    const Fields fk = field_at(key);
     out.f = (all.fw - fk * foreign.w) / same.w;
-    store_gradient<D>(lu.solve(Vec(all.dg - (fk - fi) * foreign.g)), out);
+    out.grad = lu.solve(Eigen::Matrix<double, D, NF>(all.dg - foreign.g * (fk - fi).transpose()));
   }
+  return out;
+}
+
+template <int D>
+Approximation approximate_scalar(const CubicSplineKernel& kernel, Method method, const ParticleView& particles, int i,
+                                 const int* candidates, int n_candidates, int key)
+{
+  const auto r = approximate_in<D, 1>(kernel, method, particles, particles.f, 1, i, candidates, n_candidates, key);
+  Approximation out;
+  out.f = r.f(0);
+  for (int a = 0; a < D; ++a) out.grad[a] = r.grad(a, 0);
+  out.interface = r.interface;
+  out.fallback = r.fallback;
+  return out;
+}
+
+template <int D>
+VelocityGradient approximate_velocity_gradient_in(const CubicSplineKernel& kernel, Method method,
+                                                  const ParticleView& particles, const double* velocity, int i,
+                                                  const int* candidates, int n_candidates, int key)
+{
+  const auto r = approximate_in<D, D>(kernel, method, particles, velocity, 3, i, candidates, n_candidates, key);
+  VelocityGradient out;
+  for (int c = 0; c < D; ++c)
+    for (int a = 0; a < D; ++a) out.L[c][a] = r.grad(a, c);
+  out.interface = r.interface;
+  out.fallback = r.fallback;
   return out;
 }
 
@@ -234,9 +271,23 @@ Approximation approximate(const CubicSplineKernel& kernel, Method method, const 
                           const int* candidates, int n_candidates, int key)
 {
   switch (kernel.dim()) {
-    case 1: return approximate_in<1>(kernel, method, particles, i, candidates, n_candidates, key);
-    case 2: return approximate_in<2>(kernel, method, particles, i, candidates, n_candidates, key);
-    default: return approximate_in<3>(kernel, method, particles, i, candidates, n_candidates, key);
+    case 1: return approximate_scalar<1>(kernel, method, particles, i, candidates, n_candidates, key);
+    case 2: return approximate_scalar<2>(kernel, method, particles, i, candidates, n_candidates, key);
+    default: return approximate_scalar<3>(kernel, method, particles, i, candidates, n_candidates, key);
+  }
+}
+
+VelocityGradient approximate_velocity_gradient(const CubicSplineKernel& kernel, Method method,
+                                               const ParticleView& particles, const double* velocity, int i,
+                                               const int* candidates, int n_candidates, int key)
+{
+  switch (kernel.dim()) {
+    case 1:
+      return approximate_velocity_gradient_in<1>(kernel, method, particles, velocity, i, candidates, n_candidates, key);
+    case 2:
+      return approximate_velocity_gradient_in<2>(kernel, method, particles, velocity, i, candidates, n_candidates, key);
+    default:
+      return approximate_velocity_gradient_in<3>(kernel, method, particles, velocity, i, candidates, n_candidates, key);
   }
 }
 

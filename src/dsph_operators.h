@@ -45,6 +45,21 @@ struct Approximation {
 Approximation approximate(const CubicSplineKernel& kernel, Method method, const ParticleView& particles, int i,
                           const int* candidates, int n_candidates, int key = -1);
 
+struct VelocityGradient {
+  // L[a][b] = d v_a / d x_b; rows and columns beyond the dimension are zero.
+  double L[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  bool interface = false;
+  bool fallback = false;
+};
+
+// The same operator applied to each velocity component (velocity[3*j + a], stride 3 as
+// LAMMPS's v): row a of L is the gradient of v_a, computed in the same pass and with the
+// same fallback decision for all components.  particles.f is not used.  With a key point,
+// v_k of that particle is the key value of every component.
+VelocityGradient approximate_velocity_gradient(const CubicSplineKernel& kernel, Method method,
+                                               const ParticleView& particles, const double* velocity, int i,
+                                               const int* candidates, int n_candidates, int key = -1);
+
 // True when a particle of another material than i lies among the candidates inside the
 // support (method.md's interface test, the one approximate() applies).
 bool is_interface(const CubicSplineKernel& kernel, const ParticleView& particles, int i, const int* candidates,

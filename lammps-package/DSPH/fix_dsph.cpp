@@ -1,0 +1,348 @@
+/* ----------------------------------------------------------------------
+   DSPH package for LAMMPS: discontinuous SPH operators at material interfaces.
+------------------------------------------------------------------------- */
+
+#include "fix_dsph.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "pair_dsph.h"
+#include "update.h"
+
+#include "dsph_materials.h"
+#include "dsph_sph.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+Eigen::Matrix3d symmetric_from(const double *c)
+{
+  Eigen::Matrix3d m;
+  m << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
+  return m;
+}
+
+Eigen::Matrix3d skew_from(const double *w)
+{
+  Eigen::Matrix3d m;
+  m << 0.0, w[0], w[1], -w[0], 0.0, w[2], -w[1], -w[2], 0.0;
+  return m;
+}
+
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   fix ID group dsph [cfl C]
+------------------------------------------------------------------------- */
+
+FixDSPH::FixDSPH(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), state(nullptr), interface_count(0), fallback_count(0),
+    max_strain_rate(0.0), min_crossing_time(INFINITY), cfl(0.3), end_velocity(nullptr),
+    pair(nullptr), global{0.0, 0.0, 0.0, 0.0}, global_step(-1)
+{
+  if (!atom->rho_flag || !atom->esph_flag || !atom->vest_flag)
+    error->all(FLERR, "Fix dsph requires atom_style sph (per-atom rho, esph and vest)");
+
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    const std::string keyword = arg[iarg];
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix dsph " + keyword, error);
+    if (keyword == "cfl") {
+      cfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(cfl > 0.0) || !(cfl <= 1.0))
+        error->all(FLERR, iarg + 1, "Fix dsph cfl must be in (0, 1], got {}", arg[iarg + 1]);
+    } else {
+      error->all(FLERR, iarg, "Unknown fix dsph keyword {} (allowed: cfl)", keyword);
+    }
+  }
+
+  time_integrate = 1;
+  restart_peratom = 1;
+  peratom_flag = 1;
+  size_peratom_cols = NCOLUMNS;
+  peratom_freq = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extvector = 0;
+  maxexchange = NCOLUMNS + NPRIVATE;
+
+  FixDSPH::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; ++i) FixDSPH::set_arrays(i);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixDSPH::~FixDSPH()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(state);
+  memory->destroy(end_velocity);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDSPH::setmask()
+{
+  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDSPH::init()
+{
+  pair = dynamic_cast<PairDSPH *>(force->pair_match("^dsph$", 0));
+  if (!pair)
+    error->all(FLERR, "Fix dsph requires pair_style dsph (the pair computes the rates this fix "
+                      "integrates)");
+  if (modify->get_fix_by_style("^dsph$").size() > 1)
+    error->all(FLERR, "Only one fix dsph may be defined");
+  for (const auto &other : modify->get_fix_by_style("^sph$"))
+    error->all(FLERR, "Fix dsph and fix {} (sph) both integrate the same atoms; use only fix dsph",
+               other->id);
+}
+
+/* ----------------------------------------------------------------------
+   vest = v where the velocity is new (first run, new atoms, `velocity` or `set` between
+   runs); a continued run or a restart keeps the predicted vest the last forces used, so
+   that it continues exactly as one run would.
+------------------------------------------------------------------------- */
+
+void FixDSPH::setup_pre_force(int /*vflag*/)
+{
+  double **v = atom->v;
+  double **vest = atom->vest;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double *end = end_velocity[i];
+    const bool continued =
+        end[3] == 1.0 && end[0] == v[i][0] && end[1] == v[i][1] && end[2] == v[i][2];
+    if (!continued)
+      for (int a = 0; a < 3; ++a) vest[i][a] = v[i][a];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   Velocity Verlet for x and v (velocity estimate vest as in fix sph); density (continuity),
+   energy and deviatoric stress advance over the full step with the rates of the last force
+   evaluation.  Those rates depend only on the saved state, so a restart recomputes them
+   exactly.
+------------------------------------------------------------------------- */
+
+void FixDSPH::initial_integrate(int /*vflag*/)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **vest = atom->vest;
+  double *rho = atom->rho;
+  const double *drho = atom->drho;
+  double *esph = atom->esph;
+  const double *desph = atom->desph;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const double dt = update->dt;
+  const double dtf = 0.5 * dt * force->ftm2v;
+  const bool continuity = !pair->density_by_summation();
+
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    double *s = state[i];
+    const dsph::Material &material = pair->material_of_type(type[i]);
+    if (material.has_strength() || material.strength.viscosity > 0.0) {
+      Eigen::Matrix3d deviatoric = symmetric_from(s + STRESS);
+      const double temperature = dsph::temperature_from_energy(material, esph[i] / mass[type[i]]);
+      dsph::update_deviatoric_stress(material, deviatoric, symmetric_from(s + STRAIN_RATE),
+                                     skew_from(s + SPIN), dt, s[PLASTIC_STRAIN], temperature);
+      s[STRESS + 0] = deviatoric(0, 0);
+      s[STRESS + 1] = deviatoric(1, 1);
+      s[STRESS + 2] = deviatoric(2, 2);
+      s[STRESS + 3] = deviatoric(0, 1);
+      s[STRESS + 4] = deviatoric(0, 2);
+      s[STRESS + 5] = deviatoric(1, 2);
+    }
+    if (continuity) rho[i] += dt * drho[i];
+    esph[i] += dt * desph[i];
+    if (!(rho[i] > 0.0) || !std::isfinite(rho[i]) || !std::isfinite(esph[i]))
+      error->one(FLERR,
+                 "Fix dsph: atom {} has density {} and energy {} at step {} (must be positive "
+                 "and finite); reduce the time step (see f_{}[4])",
+                 atom->tag[i], rho[i], esph[i], update->ntimestep, id);
+
+    const double dtfm = dtf / mass[type[i]];
+    for (int a = 0; a < 3; ++a) {
+      v[i][a] += dtfm * f[i][a];
+      vest[i][a] = v[i][a] + dtfm * f[i][a];
+      x[i][a] += dt * (v[i][a] + s[XSPH + a]);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDSPH::pre_force(int /*vflag*/)
+{
+  pair->sum_density();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDSPH::final_integrate()
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const double dtf = 0.5 * update->dt * force->ftm2v;
+
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (mask[i] & groupbit) {
+      const double dtfm = dtf / mass[type[i]];
+      for (int a = 0; a < 3; ++a) v[i][a] += dtfm * f[i][a];
+    }
+    for (int a = 0; a < 3; ++a) end_velocity[i][a] = v[i][a];
+    end_velocity[i][3] = 1.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   1 interface particles, 2 fallbacks, 3 max |D|, 4 stable time step
+------------------------------------------------------------------------- */
+
+void FixDSPH::reduce_globals()
+{
+  if (global_step == update->ntimestep) return;
+  global_step = update->ntimestep;
+  const double counts[2] = {static_cast<double>(interface_count),
+                            static_cast<double>(fallback_count)};
+  MPI_Allreduce(counts, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&max_strain_rate, &global[2], 1, MPI_DOUBLE, MPI_MAX, world);
+
+  // The force limit needs |a| = |f| / m; the acoustic limit the pair's h / (c + |v|).
+  double **f = atom->f;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const double h = pair->smoothing_length();
+  double local_dt = INFINITY;
+  if (std::isfinite(min_crossing_time))
+    local_dt = dsph::stable_time_step(cfl, h, h / min_crossing_time, 0.0);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double a = force->ftm2v *
+                     std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]) /
+                     mass[type[i]];
+    local_dt = MIN(local_dt, dsph::stable_time_step(cfl, h, 0.0, a));
+  }
+  MPI_Allreduce(&local_dt, &global[3], 1, MPI_DOUBLE, MPI_MIN, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixDSPH::compute_vector(int n)
+{
+  if (!pair) error->all(FLERR, "Fix dsph {}: its outputs exist only after a run or run 0", id);
+  reduce_globals();
+  return global[n];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixDSPH::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * (NCOLUMNS + NPRIVATE) * sizeof(double);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDSPH::grow_arrays(int nmax)
+{
+  memory->grow(state, nmax, NCOLUMNS, "fix_dsph:state");
+  memory->grow(end_velocity, nmax, NPRIVATE, "fix_dsph:end_velocity");
+  array_atom = state;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDSPH::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < NCOLUMNS; ++k) state[j][k] = state[i][k];
+  for (int k = 0; k < NPRIVATE; ++k) end_velocity[j][k] = end_velocity[i][k];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDSPH::set_arrays(int i)
+{
+  for (int k = 0; k < NCOLUMNS; ++k) state[i][k] = 0.0;
+  for (int k = 0; k < NPRIVATE; ++k) end_velocity[i][k] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDSPH::pack_exchange(int i, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < NCOLUMNS; ++k) buf[m++] = state[i][k];
+  for (int k = 0; k < NPRIVATE; ++k) buf[m++] = end_velocity[i][k];
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDSPH::unpack_exchange(int nlocal, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < NCOLUMNS; ++k) state[nlocal][k] = buf[m++];
+  for (int k = 0; k < NPRIVATE; ++k) end_velocity[nlocal][k] = buf[m++];
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDSPH::pack_restart(int i, double *buf)
+{
+  // buf[0] is the length, the convention every fix's unpack_restart relies on.
+  int m = 1;
+  for (int k = 0; k < NCOLUMNS; ++k) buf[m++] = state[i][k];
+  for (int k = 0; k < NPRIVATE; ++k) buf[m++] = end_velocity[i][k];
+  buf[0] = m;
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixDSPH::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < NCOLUMNS; ++k) state[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < NPRIVATE; ++k) end_velocity[nlocal][k] = extra[nlocal][m++];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDSPH::size_restart(int /*nlocal*/)
+{
+  return NCOLUMNS + NPRIVATE + 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixDSPH::maxsize_restart()
+{
+  return NCOLUMNS + NPRIVATE + 1;
+}

@@ -1,0 +1,78 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DSPH package for LAMMPS: discontinuous SPH operators at material interfaces.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(dsph,FixDSPH);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_DSPH_H
+#define LMP_FIX_DSPH_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class PairDSPH;
+
+// Time integration of pair dsph and the per-atom state atom_style sph cannot hold.
+// Columns of the per-atom array (f_ID[k] is column k-1 here):
+class FixDSPH : public Fix {
+ public:
+  enum Column {
+    STRESS = 0,             // 1-6: deviatoric stress xx yy zz xy xz yz
+    STRAIN_RATE = 6,        // 7-12: strain rate D xx yy zz xy xz yz
+    PLASTIC_STRAIN = 12,    // 13: equivalent plastic strain
+    INTERFACE = 13,         // 14: 1 on interface particles
+    FALLBACK = 14,          // 15: 1 where the operator fell back (docs/method.md)
+    SPIN = 15,              // 16-18: spin W xy xz yz (W = -W^T)
+    XSPH = 18,              // 19-21: XSPH velocity correction
+    NCOLUMNS = 21
+  };
+  // The private per-atom part: the velocity at the end of the last step and whether it is
+  // set, to tell a continued run (keep vest) from changed velocities (vest = v).
+  enum { NPRIVATE = 4 };
+
+  FixDSPH(class LAMMPS *, int, char **);
+  ~FixDSPH() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int) override;
+  void initial_integrate(int) override;
+  void pre_force(int) override;
+  void final_integrate() override;
+  double compute_vector(int) override;
+
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  double **state;    // NCOLUMNS per atom (local and ghost)
+  // Filled by pair dsph on every force evaluation (local atoms).
+  int interface_count, fallback_count;
+  double max_strain_rate;
+  double min_crossing_time;    // min over atoms of h / (c + |v|)
+
+ private:
+  double cfl;
+  double **end_velocity;    // NPRIVATE per atom
+  PairDSPH *pair;
+  double global[4];
+  bigint global_step;
+
+  void reduce_globals();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

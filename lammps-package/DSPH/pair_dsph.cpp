@@ -1,0 +1,515 @@
+/* ----------------------------------------------------------------------
+   DSPH package for LAMMPS: discontinuous SPH operators at material interfaces.
+------------------------------------------------------------------------- */
+
+#include "pair_dsph.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_dsph.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "dsph_sph.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// The 6 symmetric components xx yy zz xy xz yz (the order of the per-atom columns).
+Eigen::Matrix3d from_voigt(const double *c)
+{
+  Eigen::Matrix3d m;
+  m << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
+  return m;
+}
+
+void to_voigt(const Eigen::Matrix3d &m, double *c)
+{
+  c[0] = m(0, 0);
+  c[1] = m(1, 1);
+  c[2] = m(2, 2);
+  c[3] = m(0, 1);
+  c[4] = m(0, 2);
+  c[5] = m(1, 2);
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairDSPH::PairDSPH(LAMMPS *lmp) :
+    Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph), summation(false),
+    viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0), xsph_epsilon(0.0),
+    fix(nullptr), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
+    sound_speed(nullptr), stress_over_rho2(nullptr), artificial(nullptr), summed_density(nullptr)
+{
+  restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
+  one_coeff = 1;
+  single_enable = 0;
+  // A full list with writes to i only: the virial is tallied per pair, not by fdotr.
+  no_virial_fdotr_compute = 1;
+  comm_forward = 10;    // rho, vest (3), deviatoric stress (6)
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairDSPH::~PairDSPH()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+  memory->destroy(material);
+  memory->destroy(volume);
+  memory->destroy(pressure);
+  memory->destroy(sound_speed);
+  memory->destroy(stress_over_rho2);
+  memory->destroy(artificial);
+  memory->destroy(summed_density);
+}
+
+/* ----------------------------------------------------------------------
+   pair_style dsph cutoff [interface M] [density continuity|summation]
+     [viscosity alpha beta] [artificial_stress eps] [xsph eps]
+------------------------------------------------------------------------- */
+
+void PairDSPH::settings(int narg, char **arg)
+{
+  if (narg < 1) utils::missing_cmd_args(FLERR, "pair_style dsph (needs the cutoff)", error);
+  cutoff = utils::numeric(FLERR, arg[0], false, lmp);
+  if (!(cutoff > 0.0) || !std::isfinite(cutoff))
+    error->all(FLERR, "Pair style dsph cutoff (kernel support radius) must be > 0, got {}", arg[0]);
+
+  interface_method = dsph::Method::dsph;
+  summation = false;
+  viscosity_alpha = viscosity_beta = 0.0;
+  artificial_stress_epsilon = xsph_epsilon = 0.0;
+
+  int iarg = 1;
+  auto need = [&](int nvalues) {
+    if (iarg + nvalues >= narg)
+      utils::missing_cmd_args(FLERR, fmt::format("pair_style dsph {}", arg[iarg]), error);
+  };
+  auto non_negative = [&](int index, const char *what) {
+    const double value = utils::numeric(FLERR, arg[index], false, lmp);
+    if (!(value >= 0.0) || !std::isfinite(value))
+      error->all(FLERR, index, "Pair style dsph {} must be >= 0, got {}", what, arg[index]);
+    return value;
+  };
+  while (iarg < narg) {
+    const std::string keyword = arg[iarg];
+    if (keyword == "interface") {
+      need(1);
+      dsph::Method probe;
+      if (!dsph::parse_method(arg[iarg + 1], interface_method))
+        error->all(FLERR, iarg + 1,
+                   "Unknown pair style dsph interface {} (allowed: isph, cspm, dsph{})",
+                   arg[iarg + 1], dsph::parse_method("adaptive", probe) ? ", adaptive" : "");
+      iarg += 2;
+    } else if (keyword == "density") {
+      need(1);
+      const std::string value = arg[iarg + 1];
+      if (value == "continuity")
+        summation = false;
+      else if (value == "summation")
+        summation = true;
+      else
+        error->all(FLERR, iarg + 1,
+                   "Unknown pair style dsph density {} (allowed: continuity, summation)", value);
+      iarg += 2;
+    } else if (keyword == "viscosity") {
+      need(2);
+      viscosity_alpha = non_negative(iarg + 1, "viscosity alpha");
+      viscosity_beta = non_negative(iarg + 2, "viscosity beta");
+      iarg += 3;
+    } else if (keyword == "artificial_stress") {
+      need(1);
+      artificial_stress_epsilon = non_negative(iarg + 1, "artificial_stress epsilon");
+      iarg += 2;
+    } else if (keyword == "xsph") {
+      need(1);
+      xsph_epsilon = non_negative(iarg + 1, "xsph epsilon");
+      if (xsph_epsilon > 1.0)
+        error->all(FLERR, iarg + 1, "Pair style dsph xsph epsilon must be in [0, 1], got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, iarg,
+                 "Unknown pair style dsph keyword {} (allowed: interface, density, viscosity, "
+                 "artificial_stress, xsph)",
+                 keyword);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff * * FILE MAT1 ... MATn (one material name per atom type)
+------------------------------------------------------------------------- */
+
+void PairDSPH::coeff(int narg, char **arg)
+{
+  const int ntypes = atom->ntypes;
+  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff * * FILE MAT1 ... (dsph)", error);
+  if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+    error->all(FLERR, "Pair style dsph takes one pair_coeff * * FILE MAT1 ... MAT{} line", ntypes);
+  if (narg != 3 + ntypes)
+    error->all(FLERR,
+               "Pair_coeff * * {} for pair style dsph needs one material name per atom type: {} "
+               "types, {} names given",
+               arg[2], ntypes, narg - 3);
+  std::vector<std::string> names(arg + 3, arg + narg);
+  read_materials(arg[2], names);
+
+  if (!allocated) {
+    allocated = 1;
+    memory->create(setflag, ntypes + 1, ntypes + 1, "pair:setflag");
+    memory->create(cutsq, ntypes + 1, ntypes + 1, "pair:cutsq");
+  }
+  for (int i = 1; i <= ntypes; ++i)
+    for (int j = 1; j <= ntypes; ++j) setflag[i][j] = 1;
+}
+
+/* ----------------------------------------------------------------------
+   Rank 0 reads the file, every rank parses the same text: the same error everywhere.
+------------------------------------------------------------------------- */
+
+void PairDSPH::read_materials(const std::string &file, const std::vector<std::string> &names)
+{
+  std::string text;
+  int length = -1;
+  if (comm->me == 0) {
+    const std::string path = utils::get_potential_file_path(file);
+    std::ifstream in(path.empty() ? file : path);
+    if (in) {
+      std::ostringstream content;
+      content << in.rdbuf();
+      text = content.str();
+      length = static_cast<int>(text.size());
+    }
+  }
+  MPI_Bcast(&length, 1, MPI_INT, 0, world);
+  if (length < 0)
+    error->all(FLERR,
+               "Pair style dsph cannot open material file {} (looked in the current directory "
+               "and LAMMPS_POTENTIALS)",
+               file);
+  text.resize(length);
+  MPI_Bcast(text.data(), length, MPI_CHAR, 0, world);
+
+  std::vector<dsph::Material> in_file;
+  try {
+    in_file = dsph::parse_material_text(text, file);
+  } catch (const dsph::MaterialFileError &e) {
+    error->all(FLERR, "Pair style dsph: {}", e.what());
+  }
+
+  materials.clear();
+  type_material.assign(atom->ntypes + 1, 0);
+  for (int itype = 1; itype <= atom->ntypes; ++itype) {
+    const std::string &name = names[itype - 1];
+    int index = -1;
+    for (std::size_t m = 0; m < materials.size(); ++m)
+      if (materials[m].name == name) index = static_cast<int>(m);
+    if (index < 0) {
+      try {
+        materials.push_back(dsph::find_material(in_file, name, file));
+      } catch (const dsph::MaterialFileError &e) {
+        error->all(FLERR, "Pair style dsph, atom type {}: {}", itype, e.what());
+      }
+      index = static_cast<int>(materials.size()) - 1;
+    }
+    type_material[itype] = index;
+  }
+  for (const auto &m : materials)
+    if (m.units != update->unit_style)
+      error->all(FLERR,
+                 "Pair style dsph: material {} in {} is in units {}, but the simulation uses "
+                 "units {}",
+                 m.name, file, m.units, update->unit_style);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDSPH::init_style()
+{
+  if (!atom->rho_flag || !atom->esph_flag || !atom->vest_flag)
+    error->all(FLERR, "Pair style dsph requires atom_style sph (per-atom rho, esph and vest)");
+  if (atom->rmass_flag)
+    error->all(FLERR, "Pair style dsph uses per-type masses (atom_style sph), not per-atom rmass");
+  for (int itype = 1; itype <= atom->ntypes; ++itype)
+    if (!atom->mass_setflag[itype])
+      error->all(FLERR, "Pair style dsph: mass of atom type {} is not set", itype);
+
+  const auto fixes = modify->get_fix_by_style("^dsph$");
+  if (fixes.size() != 1)
+    error->all(FLERR,
+               "Pair style dsph requires exactly one fix dsph (it integrates the state the pair "
+               "uses), found {}",
+               fixes.size());
+  fix = dynamic_cast<FixDSPH *>(fixes[0]);
+
+  neighbor->add_request(this, NeighConst::REQ_FULL);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairDSPH::init_one(int /*i*/, int /*j*/)
+{
+  return cutoff;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDSPH::grow_work_arrays()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->destroy(material);
+  memory->destroy(volume);
+  memory->destroy(pressure);
+  memory->destroy(sound_speed);
+  memory->destroy(stress_over_rho2);
+  memory->destroy(artificial);
+  memory->destroy(summed_density);
+  memory->create(material, nmax, "dsph:material");
+  memory->create(volume, nmax, "dsph:volume");
+  memory->create(pressure, nmax, "dsph:pressure");
+  memory->create(sound_speed, nmax, "dsph:sound_speed");
+  memory->create(stress_over_rho2, nmax, 6, "dsph:stress_over_rho2");
+  memory->create(artificial, nmax, 6, "dsph:artificial");
+  memory->create(summed_density, nmax, "dsph:summed_density");
+}
+
+/* ----------------------------------------------------------------------
+   Material and volume of atom i; a bad density stops the run naming the atom.
+------------------------------------------------------------------------- */
+
+void PairDSPH::point_volume(int i)
+{
+  const int itype = atom->type[i];
+  const double rho = atom->rho[i];
+  if (!(rho > 0.0) || !std::isfinite(rho))
+    error->one(FLERR,
+               "Pair style dsph: atom {} has non-positive or non-finite density {} at step {}",
+               atom->tag[i], rho, update->ntimestep);
+  material[i] = type_material[itype];
+  volume[i] = atom->mass[itype] / rho;
+}
+
+/* ----------------------------------------------------------------------
+   Pointwise state of atom i: pressure and sound speed from the EOS, sigma / rho^2 and the
+   artificial stress.  Computed for ghosts too: cheaper than communicating them.
+------------------------------------------------------------------------- */
+
+void PairDSPH::point_state(int i)
+{
+  point_volume(i);
+  const int itype = atom->type[i];
+  const dsph::Material &mat = materials[material[i]];
+  const double rho = atom->rho[i];
+  const double specific_energy = atom->esph[i] / atom->mass[itype];
+  try {
+    pressure[i] = dsph::pressure(mat, rho, specific_energy);
+    sound_speed[i] = dsph::sound_speed(mat, rho, specific_energy);
+  } catch (const std::domain_error &e) {
+    error->one(FLERR, "Pair style dsph: atom {} (material {}) at step {}: {}", atom->tag[i],
+               mat.name, update->ntimestep, e.what());
+  }
+  const Eigen::Matrix3d sigma_over_rho2 =
+      dsph::cauchy_stress(pressure[i], from_voigt(fix->state[i] + FixDSPH::STRESS)) / (rho * rho);
+  to_voigt(sigma_over_rho2, stress_over_rho2[i]);
+  if (artificial_stress_epsilon > 0.0)
+    to_voigt(dsph::artificial_stress(sigma_over_rho2, artificial_stress_epsilon, domain->dimension),
+             artificial[i]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDSPH::sum_density()
+{
+  if (!summation) return;
+  grow_work_arrays();
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; ++i) point_volume(i);
+
+  const dsph::CubicSplineKernel kernel(domain->dimension, smoothing_length());
+  const dsph::ParticleView view{atom->x[0], volume, material, atom->rho};
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    candidates.resize(jnum);
+    for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+    summed_density[i] =
+        dsph::approximate(kernel, interface_method, view, i, candidates.data(), jnum).f;
+  }
+  // Replaced only after every sum is done: the sums read the old densities.
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    atom->rho[i] = summed_density[i];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDSPH::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_work_arrays();
+  // Ghosts need the owners' current density (summation in pre_force), velocity estimate
+  // (fix dsph may reset it in setup) and deviatoric stress (advanced by fix dsph).
+  comm->forward_comm(this);
+
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; ++i) point_state(i);
+
+  double **x = atom->x;
+  double **f = atom->f;
+  double **vest = atom->vest;
+  const double *rho = atom->rho;
+  double *drho = atom->drho;
+  double *desph = atom->desph;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int dim = domain->dimension;
+  const double h = smoothing_length();
+  const dsph::CubicSplineKernel kernel(dim, h);
+  const dsph::ParticleView view{x[0], volume, material, nullptr};
+  const double cutoff_squared = cutoff * cutoff;
+
+  int interfaces = 0, fallbacks = 0;
+  double max_strain_rate = 0.0;
+  double min_crossing_time = INFINITY;
+
+  // Velocity gradient by the interface operator: strain rate, spin and density rate.
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    candidates.resize(jnum);
+    for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+    const dsph::VelocityGradient gradient = dsph::approximate_velocity_gradient(
+        kernel, interface_method, view, vest[0], i, candidates.data(), jnum);
+    Eigen::Matrix3d L;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) L(a, b) = gradient.L[a][b];
+    const Eigen::Matrix3d D = 0.5 * (L + L.transpose());
+    double *state = fix->state[i];
+    to_voigt(D, state + FixDSPH::STRAIN_RATE);
+    state[FixDSPH::SPIN + 0] = 0.5 * (L(0, 1) - L(1, 0));
+    state[FixDSPH::SPIN + 1] = 0.5 * (L(0, 2) - L(2, 0));
+    state[FixDSPH::SPIN + 2] = 0.5 * (L(1, 2) - L(2, 1));
+    state[FixDSPH::INTERFACE] = gradient.interface ? 1.0 : 0.0;
+    state[FixDSPH::FALLBACK] = gradient.fallback ? 1.0 : 0.0;
+    drho[i] = summation ? 0.0 : -rho[i] * L.trace();
+
+    interfaces += gradient.interface;
+    fallbacks += gradient.fallback;
+    max_strain_rate = MAX(max_strain_rate, dsph::strain_rate_norm(D));
+    const double speed =
+        std::sqrt(vest[i][0] * vest[i][0] + vest[i][1] * vest[i][1] + vest[i][2] * vest[i][2]);
+    const double signal = sound_speed[i] + speed;
+    if (signal > 0.0) min_crossing_time = MIN(min_crossing_time, h / signal);
+  }
+  fix->interface_count = interfaces;
+  fix->fallback_count = fallbacks;
+  fix->max_strain_rate = max_strain_rate;
+  fix->min_crossing_time = min_crossing_time;
+
+  // Forces, energy rates and the XSPH correction over all neighbours of every material.
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const double mi = mass[type[i]];
+    const Eigen::Matrix3d Si = from_voigt(stress_over_rho2[i]);
+    const Eigen::Matrix3d Ri =
+        artificial_stress_epsilon > 0.0 ? from_voigt(artificial[i]) : Eigen::Matrix3d::Zero();
+    double *xsph = fix->state[i] + FixDSPH::XSPH;
+    xsph[0] = xsph[1] = xsph[2] = 0.0;
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int n = 0; n < jnum; ++n) {
+      const int j = jlist[n] & NEIGHMASK;
+      const Eigen::Vector3d xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+      const double rsq = xij.squaredNorm();
+      if (rsq >= cutoff_squared || rsq == 0.0) continue;
+      const double r = std::sqrt(rsq);
+      const double mj = mass[type[j]];
+      const Eigen::Vector3d grad_w = (kernel.derivative(r) / r) * xij;
+      const Eigen::Vector3d vij(vest[i][0] - vest[j][0], vest[i][1] - vest[j][1],
+                                vest[i][2] - vest[j][2]);
+
+      Eigen::Matrix3d pair_tensor = Si + from_voigt(stress_over_rho2[j]);
+      if (artificial_stress_epsilon > 0.0) {
+        // f = W(r) / W(mean spacing), the spacing from the particle volumes.
+        const double spacing =
+            0.5 * (std::pow(volume[i], 1.0 / dim) + std::pow(volume[j], 1.0 / dim));
+        const double ratio = kernel.value(r) / kernel.value(spacing);
+        pair_tensor += (Ri + from_voigt(artificial[j])) * (ratio * ratio * ratio * ratio);
+      }
+      const double viscosity = dsph::monaghan_viscosity(
+          viscosity_alpha, viscosity_beta, cutoff, vij.dot(xij), rsq,
+          0.5 * (sound_speed[i] + sound_speed[j]), 0.5 * (rho[i] + rho[j]));
+      pair_tensor.diagonal().array() -= viscosity;
+
+      const Eigen::Vector3d force = (mi * mj) * (pair_tensor * grad_w);
+      f[i][0] += force(0);
+      f[i][1] += force(1);
+      f[i][2] += force(2);
+      desph[i] -= 0.5 * force.dot(vij);
+      const double weight = mj / (0.5 * (rho[i] + rho[j])) * kernel.value(r);
+      for (int a = 0; a < 3; ++a) xsph[a] -= weight * vij(a);
+      if (evflag)
+        ev_tally_xyz_full(i, 0.0, 0.0, force(0), force(1), force(2), xij(0), xij(1), xij(2));
+    }
+    for (int a = 0; a < 3; ++a) xsph[a] *= xsph_epsilon;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairDSPH::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const int j = list_[k];
+    buf[m++] = atom->rho[j];
+    for (int a = 0; a < 3; ++a) buf[m++] = atom->vest[j][a];
+    for (int c = 0; c < 6; ++c) buf[m++] = fix->state[j][FixDSPH::STRESS + c];
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    atom->rho[i] = buf[m++];
+    for (int a = 0; a < 3; ++a) atom->vest[i][a] = buf[m++];
+    for (int c = 0; c < 6; ++c) fix->state[i][FixDSPH::STRESS + c] = buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairDSPH::memory_usage()
+{
+  return static_cast<double>(nmax) * (sizeof(int) + 16 * sizeof(double));
+}

@@ -1,0 +1,83 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DSPH package for LAMMPS: discontinuous SPH operators at material interfaces.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(dsph,PairDSPH);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_DSPH_H
+#define LMP_PAIR_DSPH_H
+
+#include "pair.h"
+
+#include "dsph_kernel.h"
+#include "dsph_materials.h"
+#include "dsph_operators.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixDSPH;
+
+// Multi-material SPH with interface-aware density and velocity gradient: the operator of
+// `interface` samples fields at material interfaces (docs/method.md), forces couple every
+// material.  The per-atom state (deviatoric stress, strain rate, ...) lives in fix dsph,
+// which integrates the equations and calls sum_density() before each force evaluation.
+class PairDSPH : public Pair {
+ public:
+  PairDSPH(class LAMMPS *);
+  ~PairDSPH() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  double memory_usage() override;
+
+  // Density by summation, for fix dsph's pre_force (no-op with density continuity).
+  void sum_density();
+  bool density_by_summation() const { return summation; }
+  const dsph::Material &material_of_type(int itype) const
+  {
+    return materials[type_material[itype]];
+  }
+  double smoothing_length() const { return 0.5 * cutoff; }
+
+ private:
+  double cutoff;
+  dsph::Method interface_method;
+  bool summation;
+  double viscosity_alpha, viscosity_beta;
+  double artificial_stress_epsilon;
+  double xsph_epsilon;
+
+  std::vector<dsph::Material> materials;    // distinct materials named in pair_coeff
+  std::vector<int> type_material;           // atom type -> index into materials
+
+  FixDSPH *fix;
+  int nmax;
+  int *material;                // per atom (local + ghost): material index
+  double *volume;               // m / rho
+  double *pressure;             // from the EOS
+  double *sound_speed;          // from the EOS
+  double **stress_over_rho2;    // sigma / rho^2, 6 symmetric components
+  double **artificial;          // artificial stress R, 6 symmetric components
+  double *summed_density;       // sum_density() result before it replaces rho
+  std::vector<int> candidates;
+
+  void grow_work_arrays();
+  void point_volume(int i);
+  void point_state(int i);
+  void read_materials(const std::string &file, const std::vector<std::string> &names);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

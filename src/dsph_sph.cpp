@@ -1,0 +1,43 @@
+#include "dsph_sph.h"
+
+#include <cmath>
+#include <limits>
+
+namespace dsph {
+
+double monaghan_viscosity(double alpha, double beta, double h, double vij_dot_xij, double rsq, double mean_sound_speed,
+                          double mean_density)
+{
+  if (vij_dot_xij >= 0.0) return 0.0;
+  const double mu = h * vij_dot_xij / (rsq + 0.01 * h * h);
+  return (-alpha * mean_sound_speed * mu + beta * mu * mu) / mean_density;
+}
+
+Eigen::Matrix3d artificial_stress(const Eigen::Matrix3d& sigma_over_rho2, double epsilon, int dim)
+{
+  Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+  if (epsilon == 0.0) return R;
+  // Only the in-plane block in 2D: the out-of-plane stress has no pair force to act on.
+  // Its zeroed row and column give a zero principal value, which adds nothing.
+  Eigen::Matrix3d in_plane = sigma_over_rho2;
+  for (int a = dim; a < 3; ++a) {
+    in_plane.row(a).setZero();
+    in_plane.col(a).setZero();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(in_plane);
+  Eigen::Vector3d principal = Eigen::Vector3d::Zero();
+  for (int a = 0; a < 3; ++a)
+    if (eigen.eigenvalues()(a) > 0.0) principal(a) = -epsilon * eigen.eigenvalues()(a);
+  R = eigen.eigenvectors() * principal.asDiagonal() * eigen.eigenvectors().transpose();
+  return R;
+}
+
+double stable_time_step(double cfl, double smoothing_length, double signal_speed, double acceleration)
+{
+  double dt = std::numeric_limits<double>::infinity();
+  if (signal_speed > 0.0) dt = cfl * smoothing_length / signal_speed;
+  if (acceleration > 0.0) dt = std::fmin(dt, 0.25 * std::sqrt(smoothing_length / acceleration));
+  return dt;
+}
+
+}  // namespace dsph

@@ -1,0 +1,50 @@
+// The pairwise pieces of an SPH simulation step that are not approximation operators:
+// the Cauchy stress a pair term carries, Monaghan's artificial viscosity, Monaghan's
+// artificial stress against the tensile instability, and the stable time step.
+// Independent of LAMMPS; `pair_style dsph` and `fix dsph` call these per particle or pair.
+//
+// The momentum and energy equations they serve (all neighbours j of every material):
+//   m_i dv_i/dt = sum_j m_i m_j (A_ij - Pi_ij I) . grad_i W_ij
+//   m_i de_i/dt = -1/2 sum_j m_i m_j [(A_ij - Pi_ij I) . grad_i W_ij] . (v_i - v_j)
+//   A_ij = sigma_i/rho_i^2 + sigma_j/rho_j^2 (+ R_i + R_j) f_ij^4
+// A_ij is symmetric in i and j and grad_i W_ij is antisymmetric, so every pair force is
+// exactly antisymmetric (linear momentum is conserved to round-off) and the work of the
+// forces equals minus the change of internal energy.
+#pragma once
+
+#include <Eigen/Dense>
+
+namespace dsph {
+
+// Cauchy stress sigma = -p I + s (s deviatoric; tension positive).
+inline Eigen::Matrix3d cauchy_stress(double pressure, const Eigen::Matrix3d& deviatoric)
+{
+  return deviatoric - pressure * Eigen::Matrix3d::Identity();
+}
+
+// Monaghan's artificial viscosity Pi_ij for an approaching pair (v_ij . x_ij < 0), zero
+// otherwise:  Pi = (-alpha c mu + beta mu^2) / rho,  mu = h v_ij.x_ij / (r^2 + 0.01 h^2),
+// with c and rho the pair means.  `h` is the length in mu; the LAMMPS SPH styles use their
+// cutoff (the kernel support) there, and so does pair dsph, so that alpha means the same.
+double monaghan_viscosity(double alpha, double beta, double h, double vij_dot_xij, double rsq, double mean_sound_speed,
+                          double mean_density);
+
+// Monaghan's (2000) artificial stress R_i for the stress-over-density-squared tensor
+// sigma_i / rho_i^2: in the principal frame R_aa = -epsilon sigma_aa / rho^2 where that
+// principal value is tensile (> 0), else 0; rotated back.  The pair term adds
+// (R_i + R_j) f^4 with f = W(r_ij) / W(spacing).  Only the first dim rows and columns are
+// used (2D: the in-plane stress).
+Eigen::Matrix3d artificial_stress(const Eigen::Matrix3d& sigma_over_rho2, double epsilon, int dim);
+
+// The stable time step of an explicit SPH step: the smaller of the acoustic (CFL) limit
+// cfl * h / (c + |v|) and the force limit 0.25 sqrt(h / |a|), with h the smoothing
+// length (Monaghan 1992).  Infinity when neither limits (c + |v| = 0 and a = 0).
+double stable_time_step(double cfl, double smoothing_length, double signal_speed, double acceleration);
+
+// sqrt(D : D), the size of a strain-rate tensor (what fix dsph reports as its maximum).
+inline double strain_rate_norm(const Eigen::Matrix3d& D)
+{
+  return D.norm();
+}
+
+}  // namespace dsph

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Fig. 1 of the seed paper in 2D and 3D, and the key point after a large deformation:
+# writes the tables (CSV + Markdown) and the figures (PNG) into $DSPH_OUT.
+# usage: DSPH_ROOT=/work/main DSPH_OUT=<dir> [DSPH_APPROX=<dsph-approx>] examples/fig1/run.sh
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+: "${DSPH_ROOT:?set DSPH_ROOT to the project root}"
+: "${DSPH_OUT:?set DSPH_OUT to the output folder}"
+approx=${DSPH_APPROX:-$DSPH_ROOT/build/dsph-approx}
+mkdir -p "$DSPH_OUT"
+/usr/bin/python3 "$here/fig1.py" --approx "$approx" --out "$DSPH_OUT" --check

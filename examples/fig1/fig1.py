@@ -298,56 +298,46 @@ def sheared_block(dim, shape, delta, noise):
     return pos, material, inner
 
 
-def foreign_neighbours(pos, material, dim):
-    """For every particle: its three nearest foreign particles (distances, indices) over the
-    whole set, ranked by distance and then by id as the contract ranks them."""
+def foreign_ranking(pos, material, dim, rows):
+    """For the particles `rows`: distances to all particles, and the three nearest foreign
+    particles (distances, indices) over the whole set, ranked by distance and then by the
+    smaller id, as the contract ranks key points.  Plain numpy, in chunks of rows."""
     n = len(pos)
-    dist = np.full((n, 3), np.inf)
-    index = np.full((n, 3), -1)
-    for m in np.unique(material):
-        own = np.flatnonzero(material == m)
-        others = np.flatnonzero(material != m)
-        k = min(4, len(others))
-        d, j = cKDTree_query(pos[others, :dim], pos[own, :dim], k)
-        j = others[j]
-        # Re-rank by (distance rounded to TIE, id) so that ties go to the smaller id.
-        key = np.round(d / TIE) * n + j
-        order = np.argsort(key, axis=1)
-        d = np.take_along_axis(d, order, axis=1)[:, :3]
-        j = np.take_along_axis(j, order, axis=1)[:, :3]
-        dist[own, : d.shape[1]] = d
-        index[own, : j.shape[1]] = j
-    return dist, index
+    dist3 = np.full((len(rows), 3), np.inf)
+    index3 = np.full((len(rows), 3), -1)
+    all_dist = np.empty((len(rows), n))
+    for start in range(0, len(rows), 256):
+        chunk = rows[start:start + 256]
+        d = np.linalg.norm(pos[chunk, None, :dim] - pos[None, :, :dim], axis=2)
+        all_dist[start:start + len(chunk)] = d
+        foreign = material[None, :] != material[chunk, None]
+        # Distance rounded to TIE first, then id: ties go to the smaller id.
+        key = np.where(foreign, np.round(d / TIE) * n + np.arange(n)[None, :], np.inf)
+        order = np.argsort(key, axis=1)[:, :3]
+        index3[start:start + len(chunk)] = order
+        dist3[start:start + len(chunk)] = np.take_along_axis(np.where(foreign, d, np.inf), order, axis=1)
+    return all_dist, dist3, index3
 
 
-def cKDTree_query(points, queries, k):
-    from scipy.spatial import cKDTree
-
-    d, j = cKDTree(points).query(queries, k=k)
-    return d.reshape(len(queries), -1), j.reshape(len(queries), -1)
-
-
-def key_point_flags(pos, material, dim, moved):
-    """Per particle, what makes x_k1 (and x_k2) hard to find; README.md defines each flag."""
-    from scipy.spatial import cKDTree
-
-    dist, index = foreign_neighbours(pos, material, dim)
-    _, index_moved = foreign_neighbours(moved, material, dim)
+def key_point_flags(pos, material, dim, moved, rows):
+    """Per particle of `rows` (arrays of len(pos), False/0 elsewhere), what makes x_k1 (and
+    x_k2) hard to find; README.md defines each flag."""
     n = len(pos)
-    flags = {"tie_nearest": dist[:, 1] - dist[:, 0] <= TIE,
-             "tie_second": dist[:, 2] - dist[:, 1] <= TIE,
-             "gap_below_0.05": dist[:, 1] - dist[:, 0] < 0.05 * DX,
-             "switch_nearest": index_moved[:, 0] != index[:, 0],
-             "switch_second": index_moved[:, 1] != index[:, 1],
-             "wrong_side": np.zeros(n, bool), "two_foreign_materials": np.zeros(n, bool),
-             "spread": np.zeros(n)}
-    tree = cKDTree(pos[:, :dim])
-    for i, support in enumerate(tree.query_ball_point(pos[:, :dim], 2 * H)):
-        support = np.array(support)
-        foreign = support[material[support] != material[i]]
+    dist_all, dist, index = foreign_ranking(pos, material, dim, rows)
+    _, _, index_moved = foreign_ranking(moved, material, dim, rows)
+    flags = {key: np.zeros(n, bool) for key in ("tie_nearest", "tie_second", "gap_below_0.05", "switch_nearest",
+                                                 "switch_second", "wrong_side", "two_foreign_materials")}
+    flags["spread"] = np.zeros(n)
+    flags["tie_nearest"][rows] = dist[:, 1] - dist[:, 0] <= TIE
+    flags["tie_second"][rows] = dist[:, 2] - dist[:, 1] <= TIE
+    flags["gap_below_0.05"][rows] = dist[:, 1] - dist[:, 0] < 0.05 * DX
+    flags["switch_nearest"][rows] = index_moved[:, 0] != index[:, 0]
+    flags["switch_second"][rows] = index_moved[:, 1] != index[:, 1]
+    for r, i in enumerate(rows):
+        foreign = np.flatnonzero((dist_all[r] < 2 * H) & (material != material[i]))
         if foreign.size == 0:
             continue
-        k = index[i, 0]
+        k = index[r, 0]
         centroid = pos[foreign, :dim].mean(axis=0) - pos[i, :dim]
         flags["wrong_side"][i] = np.dot(centroid, pos[k, :dim] - pos[i, :dim]) < 0
         flags["two_foreign_materials"][i] = len(np.unique(material[foreign])) > 1
@@ -366,7 +356,7 @@ def deformed_runs(tool, methods):
         # A small further displacement, to see how each result moves when the particles do.
         moved = pos.copy()
         moved[:, :dim] += PERTURBATION * DX * bump[dim][:, :dim]
-        flags = key_point_flags(pos, material, dim, moved)
+        flags = key_point_flags(pos, material, dim, moved, np.flatnonzero(inner))
         kinds = ("linear", "quadratic") if delta in (0.0, DELTA_HEADLINE) else ("linear",)
         results = {}
         for kind in kinds:

@@ -9,29 +9,14 @@
 #include <vector>
 
 #include "lammps_test_support.h"
+#include "lmp_run.h"
 
 using dsph_test::Bimaterial;
 
 namespace {
 
-struct RunResult {
-  int status;
-  std::string output;  // screen and log
-};
-
-RunResult run_lmp(int ranks, const std::string& dir, const std::string& name, const std::string& script)
-{
-  const std::string input = dir + "/in." + name;
-  const std::string log = dir + "/log." + name;
-  const std::string screen = dir + "/screen." + name;
-  std::ofstream(input) << "plugin load " << DSPH_PLUGIN_SO << "\n" << script;
-  const std::string command = std::string(DSPH_MPIEXEC) + " -np " + std::to_string(ranks) +
-                              " --allow-run-as-root --oversubscribe " + DSPH_LMP_EXE + " -nocite -in " +
-                              dsph_test::shell_quote(input) + " -log " + dsph_test::shell_quote(log) + " > " +
-                              dsph_test::shell_quote(screen) + " 2>&1";
-  const int status = std::system(command.c_str());
-  return {status, dsph_test::read_text(screen) + dsph_test::read_text(log)};
-}
+using dsph_test::run_lmp;
+using dsph_test::RunResult;
 
 std::vector<std::vector<double>> run_tool(const Bimaterial& set, const std::string& dir, const std::string& name,
                                           double h, const std::string& method, const std::string& xk)

@@ -1,0 +1,427 @@
+// pair_style dsph + fix dsph through the LAMMPS library interface (one rank, in process):
+// the strain rate across a bimaterial interface, density by summation at rest, momentum
+// conservation in an impact, restart, single-material equivalence, and bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "lammps_session.h"
+#include "pair_test_support.h"
+#include "test_files.h"
+
+using dsph_test::AtomRecord;
+using dsph_test::LammpsSession;
+
+namespace {
+
+constexpr int kFixColumns = 21;
+constexpr int kStrainRate = 6;
+constexpr int kPlasticStrain = 12;
+constexpr int kInterface = 13;
+
+std::string materials_file(const std::string& name = "test-lj.dsph")
+{
+  const auto dir = dsph_test::fresh_work_dir("pair-" + name);
+  const std::string path = (dir / name).string();
+  dsph_test::write_text(path, dsph_test::test_materials_text());
+  return path;
+}
+
+// x(3) v(3) rho esph drho, then the 21 columns of fix `fix_id`, sorted by id.
+std::vector<AtomRecord> records(LammpsSession& lmp, const char* fix_id = "int")
+{
+  void* h = lmp.handle();
+  const int nlocal = static_cast<int>(lammps_extract_setting(h, "nlocal"));
+  const auto* id = static_cast<const int*>(lammps_extract_atom(h, "id"));
+  const auto* type = static_cast<const int*>(lammps_extract_atom(h, "type"));
+  auto** x = static_cast<double**>(lammps_extract_atom(h, "x"));
+  auto** v = static_cast<double**>(lammps_extract_atom(h, "v"));
+  const auto* rho = static_cast<const double*>(lammps_extract_atom(h, "rho"));
+  const auto* esph = static_cast<const double*>(lammps_extract_atom(h, "esph"));
+  const auto* drho = static_cast<const double*>(lammps_extract_atom(h, "drho"));
+  auto** state = static_cast<double**>(lammps_extract_fix(h, fix_id, LMP_STYLE_ATOM, LMP_TYPE_ARRAY, 0, 0));
+  std::vector<AtomRecord> out;
+  if (!id || !x || !rho || !state) return out;
+  for (int i = 0; i < nlocal; ++i) {
+    AtomRecord r;
+    r.id = id[i];
+    r.type = type[i];
+    r.values = {x[i][0], x[i][1], x[i][2], v[i][0], v[i][1], v[i][2], rho[i], esph[i], drho[i]};
+    for (int k = 0; k < kFixColumns; ++k) r.values.push_back(state[i][k]);
+    out.push_back(r);
+  }
+  std::sort(out.begin(), out.end(), [](const AtomRecord& a, const AtomRecord& b) { return a.id < b.id; });
+  return out;
+}
+constexpr int kX = 0, kV = 3, kRho = 6, kDrho = 8, kFix = 9;
+
+double fix_global(LammpsSession& lmp, int index)
+{
+  auto* value =
+      static_cast<double*>(lammps_extract_fix(lmp.handle(), "int", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, index, 0));
+  const double result = value ? *value : NAN;
+  lammps_free(value);
+  return result;
+}
+
+// ---------------------------------------------------------------------------------------
+// (a) An imposed piecewise-linear velocity field across a bimaterial interface.
+
+// L of each type: v = v0 + L x, different on the two sides of y = 9.5.
+constexpr double kL[3][2][2] = {{{0.0, 0.0}, {0.0, 0.0}}, {{0.3, -0.1}, {0.05, 0.2}}, {{-0.5, 0.4}, {0.25, -0.15}}};
+
+struct StrainRateErrors {
+  double worst_interface = 0.0;  // max |D - D_exact| / |D_exact| over interface particles
+  double worst_drho = 0.0;       // max |drho + rho tr L| / (rho |tr L|) there
+  int interfaces = 0;
+  double interface_count_output = 0.0;
+};
+
+StrainRateErrors strain_rate_errors(const std::string& method)
+{
+  LammpsSession lmp;
+  const std::string setup = dsph_test::two_layer_block(0.2, 2.0, 1.0) + "pair_style dsph 2.6 interface " + method +
+                            "\npair_coeff * * " + materials_file() +
+                            " heavy light\nfix int all dsph\n"
+                            "variable vx atom (type==1)*(0.2+0.3*x-0.1*y)+(type==2)*(1.0-0.5*x+0.4*y)\n"
+                            "variable vy atom (type==1)*(-0.4+0.05*x+0.2*y)+(type==2)*(0.3+0.25*x-0.15*y)\n"
+                            "velocity all set v_vx v_vy 0.0 units box\ntimestep 0.001\nrun 0\n";
+  EXPECT_EQ(lmp.command(setup), "");
+  StrainRateErrors errors;
+  errors.interface_count_output = fix_global(lmp, 0);
+  for (const auto& r : records(lmp)) {
+    if (r.values[kFix + kInterface] != 1.0) continue;
+    ++errors.interfaces;
+    const auto& L = kL[r.type];
+    const double exact[6] = {L[0][0], L[1][1], 0.0, 0.5 * (L[0][1] + L[1][0]), 0.0, 0.0};
+    double diff = 0.0, size = 0.0;
+    for (int c = 0; c < 6; ++c) {
+      const double weight = c < 3 ? 1.0 : 2.0;  // Frobenius norm of the symmetric tensor
+      const double d = r.values[kFix + kStrainRate + c] - exact[c];
+      diff += weight * d * d;
+      size += weight * exact[c] * exact[c];
+    }
+    errors.worst_interface = std::max(errors.worst_interface, std::sqrt(diff / size));
+    const double trace = L[0][0] + L[1][1];
+    const double rho = r.values[kRho];
+    errors.worst_drho = std::max(errors.worst_drho, std::fabs(r.values[kDrho] + rho * trace) / std::fabs(rho * trace));
+  }
+  return errors;
+}
+
+TEST(PairDsphStrainRate, DsphIsExactAtInterfaceParticles)
+{
+  const StrainRateErrors e = strain_rate_errors("dsph");
+  EXPECT_GT(e.interfaces, 50);
+  EXPECT_EQ(e.interface_count_output, e.interfaces);
+  EXPECT_LT(e.worst_interface, 1e-10);
+  EXPECT_LT(e.worst_drho, 1e-10);
+}
+
+TEST(PairDsphStrainRate, IsphAndCspmAreWrongByMoreThanFivePercentAtInterfaceParticles)
+{
+  for (const char* method : {"isph", "cspm"}) {
+    const StrainRateErrors e = strain_rate_errors(method);
+    EXPECT_GT(e.interfaces, 50) << method;
+    EXPECT_GT(e.worst_interface, 0.05) << method;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// (b) Two fluids at rest: density by summation.
+
+// Largest relative deviation of rho from its fluid's rho0 over particles near the
+// interface y = 9.5 and away from the free edges.
+double interface_density_error(const std::vector<AtomRecord>& atoms)
+{
+  double worst = 0.0;
+  for (const auto& r : atoms) {
+    const double x = r.values[kX], y = r.values[kX + 1];
+    if (std::fabs(y - 9.5) >= 2.6 || x < 3.0 || x > 16.0) continue;
+    const double rho0 = r.type == 1 ? 2.0 : 1.0;
+    worst = std::max(worst, std::fabs(r.values[kRho] - rho0) / rho0);
+  }
+  return worst;
+}
+
+TEST(PairDsphDensity, SummationWithDsphIsExactAtTheInterfaceOfFluidsAtRest)
+{
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.command(dsph_test::two_layer_block(0.0, 2.0, 1.0) +
+                        "pair_style dsph 2.6 interface dsph density summation\npair_coeff * * " + materials_file() +
+                        " heavy light\nfix int all dsph\nfix 2d all enforce2d\ntimestep 0.01\nrun 5\n"),
+            "");
+  const auto atoms = records(lmp);
+  int interfaces = 0;
+  double worst = 0.0, worst_speed = 0.0;
+  for (const auto& r : atoms) {
+    const double rho0 = r.type == 1 ? 2.0 : 1.0;
+    if (r.values[kFix + kInterface] == 1.0) ++interfaces;
+    worst = std::max(worst, std::fabs(r.values[kRho] - rho0) / rho0);
+    worst_speed = std::max(worst_speed, std::hypot(r.values[kV], r.values[kV + 1]));
+  }
+  EXPECT_GT(interfaces, 50);
+  EXPECT_LT(worst, 1e-12);        // every particle, the interface included
+  EXPECT_LT(worst_speed, 1e-12);  // and nothing moves
+}
+
+TEST(PairDsphDensity, StockRhosumAndIsphSummationAreSmearedAtTheInterface)
+{
+  // One LAMMPS instance at a time: LAMMPS keeps one plugin list per process.
+  {
+    LammpsSession stock;
+    ASSERT_EQ(stock.command(dsph_test::two_layer_block(0.0, 2.0, 1.0) +
+                            "pair_style hybrid/overlay sph/rhosum 1 sph/taitwater\n"
+                            "pair_coeff * * sph/rhosum 2.6\npair_coeff 1 1 sph/taitwater 2.0 10.0 0.0 2.6\n"
+                            "pair_coeff 2 2 sph/taitwater 1.0 10.0 0.0 2.6\n"
+                            "pair_coeff 1 2 sph/taitwater 1.0 10.0 0.0 2.6\n"
+                            "fix int all sph\nfix 2d all enforce2d\ntimestep 0.01\nrun 1\n"),
+              "");
+    // fix sph has no per-atom array: read rho directly.
+    void* h = stock.handle();
+    const int nlocal = static_cast<int>(lammps_extract_setting(h, "nlocal"));
+    const auto* type = static_cast<const int*>(lammps_extract_atom(h, "type"));
+    auto** x = static_cast<double**>(lammps_extract_atom(h, "x"));
+    const auto* rho = static_cast<const double*>(lammps_extract_atom(h, "rho"));
+    std::vector<AtomRecord> atoms;
+    for (int i = 0; i < nlocal; ++i) atoms.push_back({i, type[i], {x[i][0], x[i][1], x[i][2], 0, 0, 0, rho[i]}});
+    EXPECT_GT(interface_density_error(atoms), 0.1);
+  }
+  LammpsSession isph;
+  ASSERT_EQ(isph.command(dsph_test::two_layer_block(0.0, 2.0, 1.0) +
+                         "pair_style dsph 2.6 interface isph density summation\npair_coeff * * " + materials_file() +
+                         " heavy light\nfix int all dsph\nfix 2d all enforce2d\ntimestep 0.01\nrun 1\n"),
+            "");
+  EXPECT_GT(interface_density_error(records(isph)), 0.1);
+}
+
+// ---------------------------------------------------------------------------------------
+// (c) Linear momentum in a multi-material impact.
+
+std::array<double, 3> momentum(const std::vector<AtomRecord>& atoms, double* scale)
+{
+  std::array<double, 3> p = {0.0, 0.0, 0.0};
+  *scale = 0.0;
+  for (const auto& r : atoms) {
+    const double m = r.type == 1 ? 8.0 : 11.0;
+    for (int a = 0; a < 3; ++a) p[a] += m * r.values[kV + a];
+    *scale += m * std::hypot(r.values[kV], r.values[kV + 1]);
+  }
+  return p;
+}
+
+TEST(PairDsphImpact, LinearMomentumIsConservedToRoundOffOver100Steps)
+{
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.command(dsph_test::impact_script(materials_file(),
+                                                 "interface dsph viscosity 1.0 1.0 artificial_stress 0.3 xsph 0.1") +
+                        "run 0\n"),
+            "");
+  double scale0 = 0.0;
+  const auto p0 = momentum(records(lmp), &scale0);
+  ASSERT_EQ(lmp.command("run 100\n"), "");
+  const auto atoms = records(lmp);
+  double scale = 0.0;
+  const auto p = momentum(atoms, &scale);
+  for (int a = 0; a < 3; ++a) EXPECT_LT(std::fabs(p[a] - p0[a]), 1e-12 * scale0) << "component " << a;
+
+  // Something happened: the plate took up momentum and the projectile yielded.
+  double plate_py = 0.0, max_plastic = 0.0;
+  for (const auto& r : atoms) {
+    if (r.type == 1) plate_py += 8.0 * r.values[kV + 1];
+    max_plastic = std::max(max_plastic, r.values[kFix + kPlasticStrain]);
+  }
+  EXPECT_LT(plate_py, 0.05 * p0[1]);
+  EXPECT_GT(max_plastic, 1e-3);
+  EXPECT_GT(fix_global(lmp, 0), 0.0);  // interface particles
+  EXPECT_GT(fix_global(lmp, 3), 0.0);  // a finite stable time step
+  EXPECT_TRUE(std::isfinite(fix_global(lmp, 3)));
+}
+
+// ---------------------------------------------------------------------------------------
+// (e) 100 steps straight equal 50 + write_restart + read_restart + 50.
+
+TEST(PairDsphRestart, RestartContinuesExactly)
+{
+  const std::string materials = materials_file();
+  const std::string options = "interface dsph viscosity 1.0 1.0 artificial_stress 0.3 xsph 0.1";
+  const std::string restart = (dsph_test::fresh_work_dir("pair-restart") / "half.restart").string();
+
+  std::vector<AtomRecord> expected;
+  {  // one LAMMPS instance at a time (one plugin list per process)
+    LammpsSession straight;
+    ASSERT_EQ(straight.command(dsph_test::impact_script(materials, options) + "run 100\n"), "");
+    expected = records(straight);
+  }
+
+  {
+    LammpsSession first;
+    ASSERT_EQ(first.command(dsph_test::impact_script(materials, options) + "run 50\nwrite_restart " + restart + "\n"),
+              "");
+  }
+  LammpsSession second;
+  ASSERT_EQ(
+      second.command("read_restart " + restart + "\npair_style dsph 2.6 " + options + "\npair_coeff * * " + materials +
+                     " hard soft\nneighbor 0.3 bin\nneigh_modify every 1 delay 0 check yes\n"
+                     "fix int all dsph\nfix 2d all enforce2d\ntimestep 0.01\nrun 50\n"),
+      "");
+  const auto continued = records(second);
+  ASSERT_EQ(continued.size(), expected.size());
+  std::string where;
+  EXPECT_LT(dsph_test::worst_column_difference(expected, continued, &where), 1e-12) << where;
+}
+
+// ---------------------------------------------------------------------------------------
+// (f) One material: DSPH acts only at interfaces, so dsph == cspm.
+
+TEST(PairDsphSingleMaterial, DsphAndCspmGiveIdenticalResults)
+{
+  const std::string materials = materials_file();
+  std::vector<AtomRecord> results[2];
+  const char* methods[2] = {"dsph", "cspm"};
+  for (int m = 0; m < 2; ++m) {
+    LammpsSession lmp;
+    // Both types map to one material name: one material, no interface.
+    ASSERT_EQ(
+        lmp.command(dsph_test::impact_script(
+                        materials, std::string("interface ") + methods[m] + " viscosity 1.0 1.0 artificial_stress 0.3",
+                        "hard", "hard") +
+                    "run 50\n"),
+        "");
+    EXPECT_EQ(fix_global(lmp, 0), 0.0) << methods[m];
+    results[m] = records(lmp);
+  }
+  EXPECT_EQ(dsph_test::worst_column_difference(results[0], results[1]), 0.0);
+}
+
+// ---------------------------------------------------------------------------------------
+// Bad input: a clear LAMMPS error each.
+
+std::string block_with(const std::string& pair_and_fix)
+{
+  LammpsSession lmp;
+  return lmp.command(dsph_test::two_layer_block(0.0, 2.0, 1.0) + pair_and_fix);
+}
+
+void expect_error(const std::string& message, std::initializer_list<const char*> parts)
+{
+  EXPECT_FALSE(message.empty());
+  for (const char* part : parts) EXPECT_NE(message.find(part), std::string::npos) << message;
+}
+
+TEST(PairDsphErrors, WrongAtomStyle)
+{
+  const std::string setup =
+      "units lj\natom_style atomic\ndimension 2\nregion box block 0 5 0 5 -0.5 0.5\ncreate_box 1 box\n"
+      "create_atoms 1 single 1 1 0\nmass 1 1.0\n";
+  {
+    LammpsSession lmp;
+    expect_error(lmp.command(setup + "fix int all dsph\n"), {"Fix dsph requires atom_style sph"});
+  }
+  LammpsSession lmp2;
+  expect_error(lmp2.command(setup + "pair_style dsph 2.6\npair_coeff * * " + materials_file() +
+                            " heavy\nfix int all nve\nrun 0\n"),
+               {"Pair style dsph requires atom_style sph"});
+}
+
+TEST(PairDsphErrors, MissingMaterialName)
+{
+  expect_error(block_with("pair_style dsph 2.6\npair_coeff * * " + materials_file() + " heavy\n"),
+               {"one material name per atom type", "2 types, 1 names"});
+}
+
+TEST(PairDsphErrors, UnknownMaterialName)
+{
+  expect_error(block_with("pair_style dsph 2.6\npair_coeff * * " + materials_file() + " heavy lava\n"),
+               {"lava", "atom type 2", "heavy"});
+}
+
+TEST(PairDsphErrors, MaterialFileWithABadLineNamesFileAndLine)
+{
+  const auto dir = dsph_test::fresh_work_dir("pair-bad-file");
+  const std::string path = (dir / "bad.dsph").string();
+  dsph_test::write_text(path, "units lj\nmaterial heavy\n  density 2.0\n  densty 3.0\n  eos tait\n");
+  expect_error(block_with("pair_style dsph 2.6\npair_coeff * * " + path + " heavy heavy\n"),
+               {"bad.dsph' line 4", "densty"});
+}
+
+TEST(PairDsphErrors, NonPositiveDensityOrSoundSpeedInTheFile)
+{
+  const auto dir = dsph_test::fresh_work_dir("pair-bad-values");
+  const std::string density = (dir / "density.dsph").string();
+  const std::string sound = (dir / "sound.dsph").string();
+  dsph_test::write_text(density,
+                        "units lj\nmaterial heavy\n  density -2.0\n  eos tait\n  sound_speed 10\n  strength none\n");
+  dsph_test::write_text(sound,
+                        "units lj\nmaterial heavy\n  density 2.0\n  eos tait\n  sound_speed 0\n  strength none\n");
+  expect_error(block_with("pair_style dsph 2.6\npair_coeff * * " + density + " heavy heavy\n"),
+               {"density.dsph' line 3", "must be > 0"});
+  expect_error(block_with("pair_style dsph 2.6\npair_coeff * * " + sound + " heavy heavy\n"),
+               {"sound.dsph' line 5", "must be > 0"});
+}
+
+TEST(PairDsphErrors, MissingMaterialFile)
+{
+  expect_error(block_with("pair_style dsph 2.6\npair_coeff * * /nonexistent/x.dsph heavy light\n"),
+               {"cannot open material file /nonexistent/x.dsph"});
+}
+
+TEST(PairDsphErrors, UnitsMismatch)
+{
+  LammpsSession lmp;
+  std::string setup = dsph_test::two_layer_block(0.0, 2.0, 1.0);
+  setup.replace(setup.find("units lj"), 8, "units si");
+  expect_error(lmp.command(setup + "pair_style dsph 2.6\npair_coeff * * " + materials_file() + " heavy light\n"),
+               {"units lj", "units si"});
+}
+
+TEST(PairDsphErrors, NonPositiveCutoff)
+{
+  expect_error(block_with("pair_style dsph 0\n"), {"cutoff", "must be > 0"});
+  expect_error(block_with("pair_style dsph -1.5\n"), {"cutoff", "must be > 0"});
+  expect_error(block_with("pair_style dsph abc\n"), {"abc"});
+}
+
+TEST(PairDsphErrors, UnknownKeywordsAndMissingValues)
+{
+  expect_error(block_with("pair_style dsph 2.6 smoothing 1\n"), {"Unknown pair style dsph keyword smoothing"});
+  expect_error(block_with("pair_style dsph 2.6 interface sph\n"), {"Unknown pair style dsph interface sph", "cspm"});
+  expect_error(block_with("pair_style dsph 2.6 density sum\n"), {"continuity, summation"});
+  expect_error(block_with("pair_style dsph 2.6 interface\n"), {"pair_style dsph interface"});
+  expect_error(block_with("pair_style dsph 2.6 viscosity 1.0\n"), {"pair_style dsph viscosity"});
+  expect_error(block_with("pair_style dsph 2.6 viscosity -1 0\n"), {"viscosity alpha must be >= 0"});
+  expect_error(block_with("fix int all dsph cfl\n"), {"fix dsph cfl"});
+  expect_error(block_with("fix int all dsph cfl 2\n"), {"cfl must be in (0, 1]"});
+  expect_error(block_with("fix int all dsph step 2\n"), {"Unknown fix dsph keyword step"});
+}
+
+TEST(PairDsphErrors, FixWithoutPairAndPairWithoutFix)
+{
+  expect_error(block_with("pair_style zero 2.6\npair_coeff * *\nfix int all dsph\nrun 0\n"),
+               {"Fix dsph requires pair_style dsph"});
+  expect_error(block_with("pair_style dsph 2.6\npair_coeff * * " + materials_file() + " heavy light\nrun 0\n"),
+               {"requires exactly one fix dsph"});
+  expect_error(block_with("pair_style dsph 2.6\npair_coeff * * " + materials_file() +
+                          " heavy light\nfix int all dsph\nfix old all sph\nrun 0\n"),
+               {"use only fix dsph"});
+}
+
+TEST(PairDsphErrors, DensityBecomingNonPositiveStopsNamingAtomAndStep)
+{
+  // A strong expansion (tr L = 20) with a time step of 0.1: rho (1 - 2) < 0 after one step.
+  LammpsSession lmp2;
+  const std::string error =
+      lmp2.command(dsph_test::two_layer_block(0.0, 2.0, 1.0) +
+                   "pair_style dsph 2.6 interface dsph density continuity\n" + "pair_coeff * * " + materials_file() +
+                   " heavy light\nfix int all dsph\nfix 2d all enforce2d\n"
+                   "variable ex atom 10.0*(x-10)\nvariable ey atom 10.0*(y-10)\n"
+                   "velocity all set v_ex v_ey 0.0 units box\ntimestep 0.1\nrun 5\n");
+  expect_error(error, {"atom", "at step 1", "density"});
+  EXPECT_EQ(error.find("nan"), std::string::npos) << error;
+}
+
+}  // namespace

@@ -1,0 +1,74 @@
+// pair_style dsph + fix dsph as a user runs them: lmp under mpirun with 1 and 2 ranks, the
+// per-atom state after 50 steps of a multi-material impact written with write_dump and
+// compared field by field (test (d) of the simulation issue), in 2D and 3D.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "lammps_test_support.h"
+#include "lmp_run.h"
+#include "pair_test_support.h"
+
+namespace {
+
+using dsph_test::AtomRecord;
+
+std::vector<AtomRecord> dump_records(const std::string& path)
+{
+  std::vector<AtomRecord> out;
+  long id = 0;
+  for (const auto& row : dsph_test::read_dump_rows(path)) out.push_back({++id, 0, row});
+  return out;
+}
+
+void expect_one_and_two_ranks_agree(int dim, const std::string& options)
+{
+  const std::string dir = dsph_test::work_dir("lmp-pair");
+  const std::string materials = dir + "/test-lj.dsph";
+  dsph_test::write_text(materials, dsph_test::test_materials_text());
+  const std::string name = "impact" + std::to_string(dim) + "d";
+  // Atom IDs from create_atoms depend on the number of ranks: write the set up once.
+  const std::string data = dir + "/" + name + ".data";
+  const auto setup = dsph_test::run_lmp(
+      1, dir, name + ".setup",
+      (dim == 2 ? dsph_test::impact_geometry() : dsph_test::impact_geometry_3d()) + "write_data " + data + "\n");
+  ASSERT_EQ(setup.status, 0) << setup.output;
+  std::vector<std::vector<AtomRecord>> by_ranks;
+  for (int ranks : {1, 2}) {
+    const std::string dump = dir + "/" + name + ".np" + std::to_string(ranks) + ".dump";
+    std::remove(dump.c_str());
+    std::string script = dsph_test::impact_header(dim) + "read_data " + data + "\ngroup shot type 2\n" +
+                         dsph_test::impact_physics(dim, materials, options);
+    script +=
+        "compute props all property/atom rho esph\nthermo_style custom step f_int[1] f_int[2] f_int[3] "
+        "f_int[4]\nthermo 10\nrun 50\n";
+    script +=
+        "write_dump all custom " + dump + " id x y z vx vy vz c_props[*] f_int[*] modify format float %.17g sort id\n";
+    const auto run = dsph_test::run_lmp(ranks, dir, name + ".np" + std::to_string(ranks), script);
+    ASSERT_EQ(run.status, 0) << run.output;
+    ASSERT_NE(run.output.find("4 Feb 2025"), std::string::npos) << "not our LAMMPS:\n" << run.output;
+    by_ranks.push_back(dump_records(dump));
+    ASSERT_GT(by_ranks.back().size(), 100u);
+    ASSERT_EQ(by_ranks.back()[0].values.size(), 8u + 21u);
+  }
+  std::string where;
+  const double worst = dsph_test::worst_column_difference(by_ranks[0], by_ranks[1], &where);
+  std::printf("measured: %dD, 1 rank vs 2 ranks after 50 steps, worst column-relative difference %.3g\n", dim, worst);
+  EXPECT_LT(worst, 1e-10) << where;
+  double interfaces = 0.0;
+  for (const auto& r : by_ranks[0]) interfaces += r.values[8 + 13];
+  EXPECT_GT(interfaces, 10.0);
+}
+
+}  // namespace
+
+TEST(LmpPair, Impact2dOneAndTwoRanksAgreeAfter50Steps)
+{
+  expect_one_and_two_ranks_agree(2, "interface dsph viscosity 1.0 1.0 artificial_stress 0.3 xsph 0.1");
+}
+
+TEST(LmpPair, Impact3dWithSummationOneAndTwoRanksAgreeAfter50Steps)
+{
+  expect_one_and_two_ranks_agree(3, "interface dsph density summation viscosity 1.0 1.0");
+}

@@ -2,8 +2,8 @@
 // ("one pass") form of the Taylor-expansion DSPH of Liu, Liu & Lam (2003) that reproduces
 // all 18 entries of Table 1 of the seed paper (examples/table1/README.md).
 //
-// Header-only on purpose: it adds no source file to dsph_core, so nothing in CMakeLists.txt
-// has to change for the unit tests (tests/unit/test_table1.cpp) to use it.
+// Header-only on purpose: it adds no source file to dsph_core.  Used by the tool's
+// `--method liu1d` (tools/dsph_approx.cpp, examples/table1) and tests/unit/test_table1.cpp.
 //
 // Derivation.  Split the support of particle i into Omega_1 (same material, S_i) and
 // Omega_2 (other material, D_i) and expand f to first order about x_i in Omega_1 and about
@@ -32,12 +32,14 @@
 // contract also drops the f'_k term, which vanishes for x_k = x_j and for a single foreign
 // particle that is the key point.  This variant instead evaluates the right-hand side once
 // with the sampled f_i, f'_i and keeps the denominators over the whole support.  It needs
-// the sampled derivative, so it is a test/diagnostic operator, not a simulation one.
+// the sampled derivative, so it is a test/diagnostic operator (reproducing Table 1), not a
+// simulation one, and exists in 1D only.
 #pragma once
 
 #include <cmath>
 #include <vector>
 
+#include "dsph_cell_list.h"
 #include "dsph_kernel.h"
 #include "dsph_operators.h"
 #include "dsph_particle_set.h"
@@ -101,24 +103,34 @@ inline Approximation approximate_liu1d_explicit(const CubicSplineKernel& kernel,
   return out;
 }
 
-// The explicit form at every particle of a 1D set, key points as for approximate_all
-// (nearest / second-nearest foreign particle over the whole set, ties by smaller id;
-// self = each foreign particle its own key point).  Brute-force neighbours: meant for the
-// small 1D sets of Table 1.
+// The explicit form at every particle of a 1D set (the tool's `--method liu1d`), key points
+// as for approximate_all: the nearest or second-nearest foreign particle over the whole set,
+// ties by smaller id, looked up for interface particles only (elsewhere the form is CSPM);
+// self = each foreign particle its own key point.  Cell-list neighbours.  `dfdx` holds one
+// sampled derivative per particle.
 inline std::vector<Approximation> approximate_all_liu1d_explicit(const ParticleSet& particles,
                                                                  const std::vector<double>& dfdx,
-                                                                 const CubicSplineKernel& kernel, KeyPoint key_point)
+                                                                 const CubicSplineKernel& kernel, KeyPoint key_point,
+                                                                 Summary* summary = nullptr)
 {
-  std::vector<int> all(particles.size());
-  for (int j = 0; j < particles.size(); ++j) all[j] = j;
+  const int n = particles.size();
+  const CellList cells(particles.x.data(), n, 1, kernel.support());
   const ParticleView view = particles.view();
-  std::vector<Approximation> out;
-  out.reserve(particles.size());
-  for (int i = 0; i < particles.size(); ++i) {
-    const int key = key_point == KeyPoint::self ? -1 : find_key_point(particles, 1, i, key_point);
-    out.push_back(
-        approximate_liu1d_explicit(kernel, view, dfdx.data(), i, all.data(), static_cast<int>(all.size()), key));
+  std::vector<Approximation> out(n);
+  std::vector<int> neighbours;
+  Summary counts;
+  counts.particles = n;
+  for (int i = 0; i < n; ++i) {
+    cells.neighbours(i, neighbours);
+    const int n_neighbours = static_cast<int>(neighbours.size());
+    int key = -1;
+    if (key_point != KeyPoint::self && is_interface(kernel, view, i, neighbours.data(), n_neighbours))
+      key = find_key_point(particles, 1, i, key_point);
+    out[i] = approximate_liu1d_explicit(kernel, view, dfdx.data(), i, neighbours.data(), n_neighbours, key);
+    counts.interface += out[i].interface ? 1 : 0;
+    counts.fallback += out[i].fallback ? 1 : 0;
   }
+  if (summary) *summary = counts;
   return out;
 }
 

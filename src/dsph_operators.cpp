@@ -14,6 +14,8 @@ bool parse_method(const std::string& word, Method& method)
     method = Method::cspm;
   else if (word == "dsph")
     method = Method::dsph;
+  else if (word == "adaptive")
+    method = Method::adaptive;
   else
     return false;
   return true;
@@ -38,6 +40,7 @@ const char* method_name(Method method)
     case Method::isph: return "isph";
     case Method::cspm: return "cspm";
     case Method::dsph: return "dsph";
+    case Method::adaptive: return "adaptive";
   }
   return "?";
 }
@@ -171,15 +174,98 @@ void cspm(const SetSums<D, NF>& all, const Eigen::Matrix<double, NF, 1>& fi, Fie
   }
 }
 
+template <int NF>
+Eigen::Matrix<double, NF, 1> fields_at(const double* f, int stride, int j)
+{
+  return Eigen::Map<const Eigen::Matrix<double, NF, 1>>(f + static_cast<long>(stride) * j);
+}
+
+// The gradient of the second-order model of the particle's own material, against which the
+// adaptive indicator measures CSPM and DSPH: the weighted least-squares fit of
+//   f_j - f_i = G . dx + 1/2 dx^T H dx   over j in S_i (i excluded), weights W_ij V_j,
+// in offsets scaled by 1/h so that the normal matrix is well scaled.  A jump does not enter
+// (only S_i is used) and neither does curvature (H is fitted), so this gradient is what
+// tells a jump from a curved continuous field.  False when the fit is degenerate: fewer
+// neighbours than unknowns, or a reciprocal condition number of the normal matrix below
+// kMinReciprocalCondition.
+template <int D, int NF>
+bool own_material_gradient(const CubicSplineKernel& kernel, const ParticleView& p, const double* f, int stride, int i,
+                           const int* candidates, int n_candidates, Eigen::Matrix<double, D, NF>& gradient)
+{
+  constexpr int Q = D + D * (D + 1) / 2;  // unknowns: G, then the upper triangle of H
+  using Basis = Eigen::Matrix<double, Q, 1>;
+  using Fields = Eigen::Matrix<double, NF, 1>;
+  const double* xi = p.x + 3 * i;
+  const Fields fi = fields_at<NF>(f, stride, i);
+  const int mi = p.material[i];
+  const double cutsq = kernel.support() * kernel.support();
+  const double inv_h = 1.0 / kernel.h();
+
+  Eigen::Matrix<double, Q, Q> normal = Eigen::Matrix<double, Q, Q>::Zero();
+  Eigen::Matrix<double, Q, NF> rhs = Eigen::Matrix<double, Q, NF>::Zero();
+  int count = 0;
+  for (int n = 0; n < n_candidates; ++n) {
+    const int j = candidates[n];
+    if (j == i || p.material[j] != mi) continue;
+    const double* xj = p.x + 3 * j;
+    const double rsq = distance_squared(xi, xj, D);
+    if (rsq >= cutsq) continue;
+    Basis basis;
+    double s[D];
+    for (int a = 0; a < D; ++a) s[a] = (xj[a] - xi[a]) * inv_h;
+    int k = 0;
+    for (int a = 0; a < D; ++a) basis(k++) = s[a];
+    for (int a = 0; a < D; ++a)
+      for (int b = a; b < D; ++b) basis(k++) = a == b ? 0.5 * s[a] * s[a] : s[a] * s[b];
+    const double wv = kernel.value(std::sqrt(rsq)) * p.volume[j];
+    normal.noalias() += (wv * basis) * basis.transpose();
+    rhs.noalias() += (wv * basis) * (fields_at<NF>(f, stride, j) - fi).transpose();
+    ++count;
+  }
+  if (count < Q) return false;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, Q, Q>> eigen(normal, Eigen::EigenvaluesOnly);
+  const auto& lambda = eigen.eigenvalues();  // ascending
+  if (!(lambda(Q - 1) > 0.0) || !std::isfinite(lambda(Q - 1)) ||
+      !(lambda(0) / lambda(Q - 1) >= kMinReciprocalCondition))
+    return false;
+  const Eigen::Matrix<double, Q, NF> coefficients = normal.ldlt().solve(rhs);
+  gradient = coefficients.template topRows<D>() * inv_h;
+  return true;
+}
+
+// Method::adaptive at an interface particle where DSPH (`out`, x_k = x_j) and CSPM (`full`)
+// are both well posed.  The jump indicator of each quantity is E_cspm / E_dsph, the ratio of
+// the two operators' distances from the own-material model: its sample f_i for the value,
+// own_material_gradient for the gradient (Frobenius norms over the NF fields, so one
+// decision covers all of them).  DSPH stays where the indicator exceeds the threshold;
+// CSPM's result replaces it elsewhere.  The value and the gradient are decided separately:
+// a jump leaks into CSPM's value and gradient with different weights (docs/choices.md).
+// Without a second-order fit the model's gradient is DSPH's own (the first-order fit of
+// S_i), so the gradient stays DSPH's.
+template <int D, int NF>
+void choose_adaptive(const CubicSplineKernel& kernel, const ParticleView& p, const double* f, int stride, int i,
+                     const int* candidates, int n_candidates, double threshold, const FieldsResult<D, NF>& full,
+                     FieldsResult<D, NF>& out)
+{
+  const double threshold_squared = threshold * threshold;
+  const Eigen::Matrix<double, NF, 1> fi = fields_at<NF>(f, stride, i);
+  if (!((full.f - fi).squaredNorm() > threshold_squared * (out.f - fi).squaredNorm())) out.f = full.f;
+  Eigen::Matrix<double, D, NF> model;
+  if (!own_material_gradient<D, NF>(kernel, p, f, stride, i, candidates, n_candidates, model)) return;
+  if (!((full.grad - model).squaredNorm() > threshold_squared * (out.grad - model).squaredNorm())) out.grad = full.grad;
+}
+
 // The one implementation of method.md's operators; `f` holds NF values per particle at
 // f[stride * j + c].
 template <int D, int NF>
 FieldsResult<D, NF> approximate_in(const CubicSplineKernel& kernel, Method method, const ParticleView& p,
-                                   const double* f, int stride, int i, const int* candidates, int n_candidates, int key)
+                                   const double* f, int stride, int i, const int* candidates, int n_candidates, int key,
+                                   double jump_threshold)
 {
   using Vec = Eigen::Matrix<double, D, 1>;
   using Fields = Eigen::Matrix<double, NF, 1>;
-  const auto field_at = [&](int j) { return Fields(Eigen::Map<const Fields>(f + static_cast<long>(stride) * j)); };
+  const auto field_at = [&](int j) { return fields_at<NF>(f, stride, j); };
+  if (method == Method::adaptive) key = -1;  // adaptive weighs CSPM against DSPH x_k = x_j
   const double* xi = p.x + 3 * i;
   const Fields fi = field_at(i);
   const int mi = p.material[i];
@@ -214,12 +300,15 @@ FieldsResult<D, NF> approximate_in(const CubicSplineKernel& kernel, Method metho
       out.grad = all.fg;
       return out;
     case Method::cspm: cspm<D, NF>(all, fi, out); return out;
-    case Method::dsph: break;
+    case Method::dsph:
+    case Method::adaptive: break;
   }
+  // Away from an interface every DSPH variant, and adaptive, is CSPM.
   if (!out.interface) {
     cspm<D, NF>(all, fi, out);
     return out;
   }
+  // A degenerate S_i falls back for adaptive as for dsph: CSPM, counted.
   if (!(same.w > 0.0) || !is_solvable<D>(same.moment, same.count)) {
     cspm<D, NF>(all, fi, out);
     out.fallback = true;
@@ -235,14 +324,22 @@ FieldsResult<D, NF> approximate_in(const CubicSplineKernel& kernel, Method metho
     out.f = (all.fw - fk * foreign.w) / same.w;
     out.grad = lu.solve(Eigen::Matrix<double, D, NF>(all.dg - foreign.g * (fk - fi).transpose()));
   }
+  if (method == Method::adaptive) {
+    FieldsResult<D, NF> full;
+    cspm<D, NF>(all, fi, full);
+    // A degenerate M(N_i) leaves no CSPM to choose: DSPH, which is well posed, stands.
+    if (!full.fallback)
+      choose_adaptive<D, NF>(kernel, p, f, stride, i, candidates, n_candidates, jump_threshold, full, out);
+  }
   return out;
 }
 
 template <int D>
 Approximation approximate_scalar(const CubicSplineKernel& kernel, Method method, const ParticleView& particles, int i,
-                                 const int* candidates, int n_candidates, int key)
+                                 const int* candidates, int n_candidates, int key, double jump_threshold)
 {
-  const auto r = approximate_in<D, 1>(kernel, method, particles, particles.f, 1, i, candidates, n_candidates, key);
+  const auto r =
+      approximate_in<D, 1>(kernel, method, particles, particles.f, 1, i, candidates, n_candidates, key, jump_threshold);
   Approximation out;
   out.f = r.f(0);
   for (int a = 0; a < D; ++a) out.grad[a] = r.grad(a, 0);
@@ -254,9 +351,11 @@ Approximation approximate_scalar(const CubicSplineKernel& kernel, Method method,
 template <int D>
 VelocityGradient approximate_velocity_gradient_in(const CubicSplineKernel& kernel, Method method,
                                                   const ParticleView& particles, const double* velocity, int i,
-                                                  const int* candidates, int n_candidates, int key)
+                                                  const int* candidates, int n_candidates, int key,
+                                                  double jump_threshold)
 {
-  const auto r = approximate_in<D, D>(kernel, method, particles, velocity, 3, i, candidates, n_candidates, key);
+  const auto r =
+      approximate_in<D, D>(kernel, method, particles, velocity, 3, i, candidates, n_candidates, key, jump_threshold);
   VelocityGradient out;
   for (int c = 0; c < D; ++c)
     for (int a = 0; a < D; ++a) out.L[c][a] = r.grad(a, c);
@@ -268,26 +367,29 @@ VelocityGradient approximate_velocity_gradient_in(const CubicSplineKernel& kerne
 }  // namespace
 
 Approximation approximate(const CubicSplineKernel& kernel, Method method, const ParticleView& particles, int i,
-                          const int* candidates, int n_candidates, int key)
+                          const int* candidates, int n_candidates, int key, double jump_threshold)
 {
   switch (kernel.dim()) {
-    case 1: return approximate_scalar<1>(kernel, method, particles, i, candidates, n_candidates, key);
-    case 2: return approximate_scalar<2>(kernel, method, particles, i, candidates, n_candidates, key);
-    default: return approximate_scalar<3>(kernel, method, particles, i, candidates, n_candidates, key);
+    case 1: return approximate_scalar<1>(kernel, method, particles, i, candidates, n_candidates, key, jump_threshold);
+    case 2: return approximate_scalar<2>(kernel, method, particles, i, candidates, n_candidates, key, jump_threshold);
+    default: return approximate_scalar<3>(kernel, method, particles, i, candidates, n_candidates, key, jump_threshold);
   }
 }
 
 VelocityGradient approximate_velocity_gradient(const CubicSplineKernel& kernel, Method method,
                                                const ParticleView& particles, const double* velocity, int i,
-                                               const int* candidates, int n_candidates, int key)
+                                               const int* candidates, int n_candidates, int key, double jump_threshold)
 {
   switch (kernel.dim()) {
     case 1:
-      return approximate_velocity_gradient_in<1>(kernel, method, particles, velocity, i, candidates, n_candidates, key);
+      return approximate_velocity_gradient_in<1>(kernel, method, particles, velocity, i, candidates, n_candidates, key,
+                                                 jump_threshold);
     case 2:
-      return approximate_velocity_gradient_in<2>(kernel, method, particles, velocity, i, candidates, n_candidates, key);
+      return approximate_velocity_gradient_in<2>(kernel, method, particles, velocity, i, candidates, n_candidates, key,
+                                                 jump_threshold);
     default:
-      return approximate_velocity_gradient_in<3>(kernel, method, particles, velocity, i, candidates, n_candidates, key);
+      return approximate_velocity_gradient_in<3>(kernel, method, particles, velocity, i, candidates, n_candidates, key,
+                                                 jump_threshold);
   }
 }
 

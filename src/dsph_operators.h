@@ -1,10 +1,12 @@
 // The approximation operators of docs/method.md: ISPH, CSPM and DSPH (key point x_k = x_j,
 // or one key point for the whole foreign domain), with interface detection and the
-// degenerate-neighbourhood fallback.  Independent of LAMMPS: every style and the
-// standalone tool call these functions.
+// degenerate-neighbourhood fallback, and `adaptive`, which picks per particle between CSPM
+// and DSPH (docs/choices.md, "The adaptive method").  Independent of LAMMPS: every style
+// and the standalone tool call these functions.
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -12,15 +14,28 @@
 
 namespace dsph {
 
-enum class Method { isph, cspm, dsph };
+// adaptive: at an interface particle, DSPH (x_k = x_j) where the jump indicator exceeds the
+// threshold, CSPM elsewhere; the value and the gradient are decided separately.
+enum class Method { isph, cspm, dsph, adaptive };
 // Where the key point of the foreign domain sits (DSPH only).
 enum class KeyPoint { self, nearest, second };
 
-// Parse "isph"/"cspm"/"dsph" and "self"/"nearest"/"second"; false for anything else.
+// Parse "isph"/"cspm"/"dsph"/"adaptive" and "self"/"nearest"/"second"; false for anything else.
 bool parse_method(const std::string& word, Method& method);
 bool parse_key_point(const std::string& word, KeyPoint& key_point);
 const char* method_name(Method method);
 const char* key_point_name(KeyPoint key_point);
+
+// The one parameter of Method::adaptive.  Its jump indicator is the ratio of CSPM's
+// estimated error to DSPH's (each measured against a second-order model fitted to the
+// particle's own material; docs/choices.md); DSPH applies where the ratio exceeds the
+// threshold.  1 takes whichever estimate is smaller; larger values keep CSPM longer.
+constexpr double kDefaultJumpThreshold = 1.0;
+// The thresholds the operators accept: positive and finite.
+inline bool is_valid_jump_threshold(double threshold)
+{
+  return threshold > 0.0 && std::isfinite(threshold);
+}
 
 // Borrowed per-particle arrays, indexed by particle.  Positions are stored with stride 3
 // (as in LAMMPS's atom->x[0]); components beyond the dimension are ignored.
@@ -41,9 +56,11 @@ struct Approximation {
 // The operator at particle i.  `candidates` lists particles that may lie inside the
 // support (i itself may be among them or not; those at r >= 2h are skipped).  For DSPH
 // with a single key point, `key` is the index of that key point (see KeyPointSearch);
-// key < 0 means x_k = x_j.
+// key < 0 means x_k = x_j.  Method::adaptive always uses x_k = x_j (key is ignored) and
+// `jump_threshold` (is_valid_jump_threshold; the other methods ignore it).
 Approximation approximate(const CubicSplineKernel& kernel, Method method, const ParticleView& particles, int i,
-                          const int* candidates, int n_candidates, int key = -1);
+                          const int* candidates, int n_candidates, int key = -1,
+                          double jump_threshold = kDefaultJumpThreshold);
 
 struct VelocityGradient {
   // L[a][b] = d v_a / d x_b; rows and columns beyond the dimension are zero.
@@ -55,10 +72,13 @@ struct VelocityGradient {
 // The same operator applied to each velocity component (velocity[3*j + a], stride 3 as
 // LAMMPS's v): row a of L is the gradient of v_a, computed in the same pass and with the
 // same fallback decision for all components.  particles.f is not used.  With a key point,
-// v_k of that particle is the key value of every component.
+// v_k of that particle is the key value of every component.  For Method::adaptive one
+// decision covers all of L: DSPH where the indicator taken over the whole matrix (the
+// Frobenius norms of the estimated errors) exceeds `jump_threshold`.
 VelocityGradient approximate_velocity_gradient(const CubicSplineKernel& kernel, Method method,
                                                const ParticleView& particles, const double* velocity, int i,
-                                               const int* candidates, int n_candidates, int key = -1);
+                                               const int* candidates, int n_candidates, int key = -1,
+                                               double jump_threshold = kDefaultJumpThreshold);
 
 // True when a particle of another material than i lies among the candidates inside the
 // support (method.md's interface test, the one approximate() applies).

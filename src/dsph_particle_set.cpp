@@ -28,7 +28,7 @@ int find_key_point(const ParticleSet& particles, int dim, int i, KeyPoint key_po
 }
 
 std::vector<Approximation> approximate_all(const ParticleSet& particles, const CubicSplineKernel& kernel, Method method,
-                                           KeyPoint key_point, Summary* summary)
+                                           KeyPoint key_point, Summary* summary, double jump_threshold)
 {
   const int n = particles.size();
   const CellList cells(particles.x.data(), n, kernel.dim(), kernel.support());
@@ -45,7 +45,8 @@ std::vector<Approximation> approximate_all(const ParticleSet& particles, const C
       if (is_interface(kernel, view, i, neighbours.data(), static_cast<int>(neighbours.size())))
         key = find_key_point(particles, kernel.dim(), i, key_point);
     }
-    results[i] = approximate(kernel, method, view, i, neighbours.data(), static_cast<int>(neighbours.size()), key);
+    results[i] = approximate(kernel, method, view, i, neighbours.data(), static_cast<int>(neighbours.size()), key,
+                             jump_threshold);
     counts.interface += results[i].interface ? 1 : 0;
     counts.fallback += results[i].fallback ? 1 : 0;
   }

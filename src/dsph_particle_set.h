@@ -15,6 +15,9 @@ struct ParticleSet {
   std::vector<double> volume;
   std::vector<int> material;
   std::vector<double> f;
+  // The sampled derivative df/dx, one per particle, or empty: only the explicit 1D form of
+  // Liu et al. (dsph_liu1d.h) needs it.  add() leaves it alone.
+  std::vector<double> dfdx;
 
   int size() const { return static_cast<int>(id.size()); }
   ParticleView view() const { return {x.data(), volume.data(), material.data(), f.data()}; }
@@ -28,9 +31,10 @@ struct Summary {
 };
 
 // Applies the operator to every particle (cell-list neighbours; key points searched over
-// the whole set); results in the set's order.
+// the whole set); results in the set's order.  jump_threshold: see approximate().
 std::vector<Approximation> approximate_all(const ParticleSet& particles, const CubicSplineKernel& kernel, Method method,
-                                           KeyPoint key_point, Summary* summary = nullptr);
+                                           KeyPoint key_point, Summary* summary = nullptr,
+                                           double jump_threshold = kDefaultJumpThreshold);
 
 // The key point of particle i for a single-key-point DSPH: the nearest or second-nearest
 // particle of another material over the whole set, or -1 when there is none (or for self).

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <sys/stat.h>
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cinttypes>
@@ -26,9 +27,14 @@ std::string format_input_error(const std::string& file, int line, const std::str
   return file + ": " + problem;
 }
 
-// The columns of a particle file, in the order ParticleSet::add takes them.
-enum Column { kId, kX, kY, kZ, kVolume, kMaterial, kF, kColumnCount };
-constexpr std::array<const char*, kColumnCount> kColumnNames = {"id", "x", "y", "z", "volume", "material", "f"};
+// The columns of a particle file, in the order ParticleSet::add takes them; the last one,
+// the sampled derivative dfdx (ParticleSet::dfdx), is optional.
+enum Column { kId, kX, kY, kZ, kVolume, kMaterial, kF, kDfdx, kColumnCount };
+constexpr std::array<const char*, kColumnCount> kColumnNames = {"id", "x", "y", "z", "volume", "material", "f", "dfdx"};
+constexpr bool is_optional(int column)
+{
+  return column == kDfdx;
+}
 
 std::string_view trim(std::string_view text)
 {
@@ -140,7 +146,8 @@ std::vector<Column> parse_header(const std::string& path, int line, const std::s
     order.push_back(static_cast<Column>(column));
   }
   for (int column = 0; column < kColumnCount; ++column)
-    if (!seen[column]) parser.fail("missing column '" + std::string(kColumnNames[column]) + "'");
+    if (!seen[column] && !is_optional(column))
+      parser.fail("missing column '" + std::string(kColumnNames[column]) + "'");
   return order;
 }
 
@@ -239,6 +246,7 @@ ParticleSet read_particles_csv(const std::string& path)
     throw InputError(path, 0, "empty file");
   }
   const std::vector<Column> order = parse_header(path, reader.number(), line);
+  const bool has_dfdx = std::find(order.begin(), order.end(), kDfdx) != order.end();
 
   ParticleSet particles;
   std::unordered_map<std::int64_t, int> line_of_id;
@@ -270,6 +278,7 @@ ParticleSet read_particles_csv(const std::string& path)
     if (!inserted)
       parser.fail("duplicate id " + std::to_string(id) + " (first on line " + std::to_string(previous->second) + ")");
     particles.add(id, real[kX], real[kY], real[kZ], real[kVolume], material, real[kF]);
+    if (has_dfdx) particles.dfdx.push_back(real[kDfdx]);
   }
   if (in.bad()) throw InputError(path, 0, "cannot read file");
   if (particles.size() == 0) throw InputError(path, 0, "no particles");

@@ -22,8 +22,9 @@ class InputError : public std::runtime_error {
   int line_;
 };
 
-// Reads a particle CSV with the header id,x,y,z,volume,material,f (columns may come in any
-// order; other columns are refused).  Throws InputError for an unreadable file, a missing
+// Reads a particle CSV with the header id,x,y,z,volume,material,f and optionally dfdx (the
+// sampled derivative, which only the 1D Liu form uses; it fills ParticleSet::dfdx).  Columns
+// may come in any order; other columns are refused.  Throws InputError for an unreadable file, a missing
 // or repeated column, a row with the wrong number of fields, a non-numeric or non-finite
 // value, a non-integer id or material, a duplicate id, or no particles.
 ParticleSet read_particles_csv(const std::string& path);

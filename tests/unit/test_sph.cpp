@@ -1,0 +1,162 @@
+// The simulation pieces of the core: the velocity gradient (the operators applied to every
+// velocity component in one pass), Monaghan's viscosity and artificial stress, and the
+// stable time step.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "dsph_kernel.h"
+#include "dsph_operators.h"
+#include "dsph_particle_set.h"
+#include "dsph_sph.h"
+#include "test_support.h"
+
+namespace {
+
+using dsph::CubicSplineKernel;
+using dsph::KeyPoint;
+using dsph::Method;
+using dsph_test::Position;
+
+// A bimaterial set (interface at x = 0.45) with a piecewise-linear velocity v = v0 + L x,
+// L different per material.
+struct VelocitySet {
+  dsph::ParticleSet set;
+  std::vector<double> velocity;  // stride 3
+  double L[3][3][3] = {};        // per material (1, 2)
+};
+
+VelocitySet make_velocity_set(int dim)
+{
+  VelocitySet s;
+  const int n = dim == 2 ? 12 : 7;
+  const double dx = 0.1;
+  const auto points = dsph_test::jittered_lattice(dim, n, dx, 0.2, 5u + dim);
+  const double L1[3][3] = {{0.3, -0.1, 0.2}, {0.05, 0.2, -0.4}, {0.1, 0.0, -0.25}};
+  const double L2[3][3] = {{-0.5, 0.4, 0.0}, {0.25, -0.15, 0.3}, {-0.2, 0.6, 0.35}};
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      s.L[1][a][b] = a < dim && b < dim ? L1[a][b] : 0.0;
+      s.L[2][a][b] = a < dim && b < dim ? L2[a][b] : 0.0;
+    }
+  s.set = dsph_test::make_set(
+      points, std::pow(dx, dim), [](const Position& p) { return p[0] < 0.45 ? 1 : 2; },
+      [](const Position&, int) { return 0.0; });
+  for (int i = 0; i < s.set.size(); ++i) {
+    const Position p = dsph_test::position_of(s.set, i);
+    const int m = s.set.material[i];
+    for (int a = 0; a < 3; ++a) {
+      double v = a < dim ? 0.1 * (a + 1) * m : 0.0;
+      for (int b = 0; b < dim; ++b) v += s.L[m][a][b] * p[b];
+      s.velocity.push_back(v);
+    }
+  }
+  return s;
+}
+
+// Row a of the velocity gradient equals the scalar operator applied to v_a, to round-off,
+// for every method and key point: one implementation serves both.
+TEST(VelocityGradient, RowsEqualTheScalarOperatorOfEachComponent)
+{
+  for (int dim : {2, 3}) {
+    VelocitySet s = make_velocity_set(dim);
+    const CubicSplineKernel kernel(dim, 0.13);
+    const std::vector<int> candidates = dsph_test::all_indices(s.set);
+    for (Method method : {Method::isph, Method::cspm, Method::dsph})
+      for (KeyPoint key_point : {KeyPoint::self, KeyPoint::nearest}) {
+        for (int i = 0; i < s.set.size(); ++i) {
+          const int key = method == Method::dsph ? dsph::find_key_point(s.set, dim, i, key_point) : -1;
+          const dsph::VelocityGradient g = dsph::approximate_velocity_gradient(
+              kernel, method, s.set.view(), s.velocity.data(), i, candidates.data(), s.set.size(), key);
+          for (int a = 0; a < dim; ++a) {
+            dsph::ParticleSet component = s.set;
+            for (int j = 0; j < s.set.size(); ++j) component.f[j] = s.velocity[3 * j + a];
+            const dsph::Approximation r = dsph_test::approximate_brute(kernel, method, component, i, key);
+            EXPECT_EQ(g.interface, r.interface);
+            EXPECT_EQ(g.fallback, r.fallback);
+            for (int b = 0; b < dim; ++b)
+              ASSERT_NEAR(g.L[a][b], r.grad[b], 1e-13 * (1.0 + std::fabs(r.grad[b])))
+                  << "dim " << dim << " method " << dsph::method_name(method) << " i " << i;
+          }
+        }
+      }
+  }
+}
+
+TEST(VelocityGradient, DsphIsExactForAPiecewiseLinearVelocityAndCspmIsNot)
+{
+  for (int dim : {2, 3}) {
+    VelocitySet s = make_velocity_set(dim);
+    const CubicSplineKernel kernel(dim, 0.13);
+    const std::vector<int> candidates = dsph_test::all_indices(s.set);
+    double worst_dsph = 0.0, worst_cspm = 0.0;
+    int interfaces = 0;
+    for (int i = 0; i < s.set.size(); ++i) {
+      const auto d = dsph::approximate_velocity_gradient(kernel, Method::dsph, s.set.view(), s.velocity.data(), i,
+                                                         candidates.data(), s.set.size());
+      const auto c = dsph::approximate_velocity_gradient(kernel, Method::cspm, s.set.view(), s.velocity.data(), i,
+                                                         candidates.data(), s.set.size());
+      if (!d.interface) continue;
+      ++interfaces;
+      const auto& L = s.L[s.set.material[i]];
+      for (int a = 0; a < dim; ++a)
+        for (int b = 0; b < dim; ++b) {
+          worst_dsph = std::max(worst_dsph, std::fabs(d.L[a][b] - L[a][b]));
+          worst_cspm = std::max(worst_cspm, std::fabs(c.L[a][b] - L[a][b]));
+        }
+    }
+    EXPECT_GT(interfaces, 10);
+    EXPECT_LT(worst_dsph, 1e-12) << dim;
+    EXPECT_GT(worst_cspm, 0.1) << dim;
+  }
+}
+
+TEST(MonaghanViscosity, ZeroForSeparatingPairsAndTheFormulaForApproachingOnes)
+{
+  EXPECT_EQ(dsph::monaghan_viscosity(1.0, 2.0, 0.5, 0.3, 0.04, 10.0, 1000.0), 0.0);
+  EXPECT_EQ(dsph::monaghan_viscosity(1.0, 2.0, 0.5, 0.0, 0.04, 10.0, 1000.0), 0.0);
+  // mu = 0.5 * (-0.3) / (0.04 + 0.0025) = -3.5294...; Pi = (10 * 3.5294 + 2 * 12.457) / 1000
+  const double mu = 0.5 * -0.3 / (0.04 + 0.01 * 0.25);
+  const double expected = (-1.0 * 10.0 * mu + 2.0 * mu * mu) / 1000.0;
+  EXPECT_DOUBLE_EQ(dsph::monaghan_viscosity(1.0, 2.0, 0.5, -0.3, 0.04, 10.0, 1000.0), expected);
+  EXPECT_GT(expected, 0.0);
+}
+
+TEST(ArtificialStress, ActsOnTensilePrincipalStressesOnlyAndRotatesWithTheStress)
+{
+  // Principal stresses +2 (tension) and -3 (compression): R = diag(-0.3 * 2, 0).
+  Eigen::Matrix3d sigma = Eigen::Matrix3d::Zero();
+  sigma(0, 0) = 2.0;
+  sigma(1, 1) = -3.0;
+  sigma(2, 2) = 5.0;  // out of plane: ignored in 2D
+  const Eigen::Matrix3d R = dsph::artificial_stress(sigma, 0.3, 2);
+  EXPECT_NEAR(R(0, 0), -0.6, 1e-14);
+  EXPECT_NEAR(R(1, 1), 0.0, 1e-14);
+  EXPECT_NEAR(R(2, 2), 0.0, 1e-14);
+  EXPECT_NEAR(R(0, 1), 0.0, 1e-14);
+
+  const double angle = 0.7;
+  Eigen::Matrix3d Q = Eigen::Matrix3d::Identity();
+  Q(0, 0) = Q(1, 1) = std::cos(angle);
+  Q(0, 1) = -std::sin(angle);
+  Q(1, 0) = std::sin(angle);
+  const Eigen::Matrix3d rotated = dsph::artificial_stress(Q * sigma * Q.transpose(), 0.3, 2);
+  EXPECT_LT((rotated - Q * R * Q.transpose()).norm(), 1e-13);
+
+  // In 3D the out-of-plane tension counts; with epsilon = 0 nothing does.
+  EXPECT_NEAR(dsph::artificial_stress(sigma, 0.3, 3)(2, 2), -1.5, 1e-14);
+  EXPECT_EQ(dsph::artificial_stress(sigma, 0.0, 3).norm(), 0.0);
+}
+
+TEST(StableTimeStep, TheSmallerOfTheAcousticAndTheForceLimit)
+{
+  EXPECT_DOUBLE_EQ(dsph::stable_time_step(0.3, 1.3, 10.0, 0.0), 0.039);
+  EXPECT_DOUBLE_EQ(dsph::stable_time_step(0.3, 1.0, 0.0, 4.0), 0.125);
+  EXPECT_DOUBLE_EQ(dsph::stable_time_step(0.3, 1.0, 1.0, 4.0), 0.125);
+  EXPECT_DOUBLE_EQ(dsph::stable_time_step(0.3, 1.0, 10.0, 4.0), 0.03);
+  EXPECT_EQ(dsph::stable_time_step(0.3, 1.0, 0.0, 0.0), std::numeric_limits<double>::infinity());
+}
+
+}  // namespace

@@ -345,19 +345,78 @@ def key_point_flags(pos, material, dim, moved, rows):
     return flags
 
 
-def deformed_runs(tool, methods):
+def synthetic_blocks():
+    """The sheared blocks built here: the sweep over delta (two materials), and at the
+    headline delta the three-material block and the 3D block."""
     rng = np.random.default_rng(SEED + 1)
     noise = {d: rng.uniform(-1, 1, (int(np.prod(BLOCK[d][:d])), 3)) for d in (2, 3)}
     bump = {d: rng.uniform(-1, 1, (len(noise[d]), 3)) for d in (2, 3)}
     cases = [(2, "two", d) for d in DELTAS] + [(2, "three", DELTA_HEADLINE), (3, "two", DELTA_HEADLINE)]
-    rows, key_rows, sets = [], [], {}
     for dim, shape, delta in cases:
         pos, material, inner = sheared_block(dim, shape, delta, noise[dim])
+        yield {"dim": dim, "block": f"{shape} materials", "delta": delta, "pos": pos, "material": material,
+               "inner": inner, "bump": bump[dim], "both_fields": delta in (0.0, DELTA_HEADLINE)}
+
+
+def read_dump_frames(path):
+    """Frames of a LAMMPS `dump custom ... id type xu yu` (sorted by id): list of arrays."""
+    frames, lines = [], open(path).read().splitlines()
+    k = 0
+    while k < len(lines):
+        if lines[k].startswith("ITEM: NUMBER OF ATOMS"):
+            n = int(lines[k + 1])
+        if lines[k].startswith("ITEM: ATOMS"):
+            columns = lines[k].split()[2:]
+            if columns[:4] != ["id", "type", "xu", "yu"]:
+                raise SystemExit(f"{path}: expected the columns id type xu yu, got {' '.join(columns)}")
+            frames.append(np.array([[float(v) for v in row.split()] for row in lines[k + 1:k + 1 + n]]))
+            k += n
+        k += 1
+    if len(frames) < 2:
+        raise SystemExit(f"{path}: needs the first and the last frame, found {len(frames)} frame(s)")
+    return frames
+
+
+def lammps_block(path):
+    """The particles of a pair dsph run (in.sheared-block): the last frame, in units of the
+    initial spacing, with the material = atom type and the initial frame as reference."""
+    first, last = read_dump_frames(path)[0], read_dump_frames(path)[-1]
+    if not np.array_equal(first[:, 0], last[:, 0]):
+        raise SystemExit(f"{path}: the frames do not hold the same atoms in the same order")
+    xs = np.unique(np.round(first[:, 2], 12))
+    dx = float(np.min(np.diff(xs)))
+    ref = np.zeros((len(first), 3))
+    ref[:, :2] = first[:, 2:4] / dx
+    pos = np.zeros_like(ref)
+    pos[:, :2] = last[:, 2:4] / dx
+    centre = 0.5 * (ref.min(axis=0) + ref.max(axis=0))
+    ref -= centre
+    pos -= centre
+    # The shear the run produced: least-squares slope of the x displacement against y.
+    gamma = float(np.polyfit(ref[:, 1], pos[:, 0] - ref[:, 0], 1)[0])
+    residual = pos[:, :2] - ref[:, :2] - np.column_stack([gamma * ref[:, 1], np.zeros(len(ref))])
+    residual -= residual.mean(axis=0)
+    half = 0.5 * (ref.max(axis=0) - ref.min(axis=0)) + 0.5
+    margin = 2 * H + 1.0
+    inner = ((half[0] - np.abs(ref[:, 0])) / np.sqrt(1 + gamma ** 2) >= margin) & (half[1] - np.abs(ref[:, 1]) >= margin)
+    rng = np.random.default_rng(SEED + 2)
+    info = {"dx_m": dx, "shear": gamma, "nonaffine_rms": float(np.sqrt(np.mean(np.sum(residual ** 2, axis=1)))),
+            "nonaffine_max": float(np.max(np.linalg.norm(residual, axis=1))), "particles": len(pos)}
+    return {"dim": 2, "block": LAMMPS_BLOCK, "delta": None, "pos": pos,
+            "material": last[:, 1].astype(int), "inner": inner, "bump": rng.uniform(-1, 1, (len(pos), 3)),
+            "both_fields": True, "info": info}
+
+
+def deformed_runs(tool, methods, blocks):
+    rows, key_rows, sets = [], [], {}
+    for block in blocks:
+        dim, delta, pos, material, inner = (block[k] for k in ("dim", "delta", "pos", "material", "inner"))
+        name = block["block"]
         # A small further displacement, to see how each result moves when the particles do.
         moved = pos.copy()
-        moved[:, :dim] += PERTURBATION * DX * bump[dim][:, :dim]
+        moved[:, :dim] += PERTURBATION * DX * block["bump"][:, :dim]
         flags = key_point_flags(pos, material, dim, moved, np.flatnonzero(inner))
-        kinds = ("linear", "quadratic") if delta in (0.0, DELTA_HEADLINE) else ("linear",)
+        kinds = ("linear", "quadratic") if block["both_fields"] else ("linear",)
         results = {}
         for kind in kinds:
             f, g = field(kind, pos, material)
@@ -367,12 +426,12 @@ def deformed_runs(tool, methods):
             results[kind] = res
             interface = res["self"]["interface"] & inner
             subsets = [("interface", interface), ("all", inner)]
-            if shape == "three":
+            if len(np.unique(material)) > 2:
                 subsets.append(("two foreign materials", interface & flags["two_foreign_materials"]))
             for label, _, _ in methods:
                 r = res[label]
                 for subset, mask in subsets:
-                    rows.append({"dim": dim, "block": f"{shape} materials", "delta": delta, "field": kind,
+                    rows.append({"dim": dim, "block": name, "delta": delta, "field": kind,
                                  "method": label, "subset": subset, "count": int(mask.sum()),
                                  "fallbacks": int((r["fallback"] & mask).sum()),
                                  **dict(zip(("f_L2", "f_Linf", "grad_L2", "grad_Linf"),
@@ -382,7 +441,7 @@ def deformed_runs(tool, methods):
         scale_g = np.sqrt(np.mean(np.sum(g0[inner, :dim] ** 2, axis=1)))
         before = results["linear"]
         interface = before["self"]["interface"] & inner
-        row = {"dim": dim, "block": f"{shape} materials", "delta": delta, "interface": int(interface.sum())}
+        row = {"dim": dim, "block": name, "delta": delta, "interface": int(interface.sum())}
         for key in ("tie_nearest", "tie_second", "gap_below_0.05", "switch_nearest", "switch_second",
                     "wrong_side", "two_foreign_materials"):
             row[key] = int((flags[key] & interface).sum())
@@ -402,20 +461,14 @@ def deformed_runs(tool, methods):
                 row[f"grad_change_{label}_switched"] = float(change[both & switched].max(initial=0.0))
                 row[f"grad_change_{label}_others"] = float(change[both & ~switched].max(initial=0.0))
         key_rows.append(row)
-        sets[(dim, shape, delta)] = (pos, material, interface, inner, flags)
+        sets[(dim, name, delta)] = (pos, material, interface, inner, flags)
     return rows, key_rows, sets
 
 
-def plot_deformed(rows, key_rows, sets, methods, outdir):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+LAMMPS_BLOCK = "pair dsph run (water, light oil)"
 
-    fig = plt.figure(figsize=(16, 12.5))
-    grid = fig.add_gridspec(2, 3, height_ratios=[1.15, 1])
-    # (a) the particle set at the headline distortion
-    ax = fig.add_subplot(grid[0, :])
-    pos, material, interface, inner, flags = sets[(2, "two", DELTA_HEADLINE)]
+
+def plot_particles(ax, pos, material, interface, flags, gamma, title):
     for m, colour in ((1, "tab:cyan"), (2, "tab:olive")):
         sel = material == m
         ax.plot(pos[sel, 0], pos[sel, 1], ".", ms=4, color=colour, label=f"material {m}")
@@ -428,20 +481,40 @@ def plot_deformed(rows, key_rows, sets, methods, outdir):
     ax.plot(pos[wrong, 0], pos[wrong, 1], "s", ms=10, mfc="none", color="tab:purple", mew=1.5,
             label="x_k1 on the other side of i than the foreign particles of its support")
     ys = np.array([pos[:, 1].min(), pos[:, 1].max()])
-    ax.plot(X_PLANE + GAMMA * ys, ys, "--", color="grey", lw=1.2,
-            label="material interface before the random displacement: x = 0.2 + 1.5 y")
+    ax.plot(X_PLANE + gamma * ys, ys, "--", color="grey", lw=1.2,
+            label=f"initial interface x = 0.2, carried by the mean shear: x = 0.2 + {gamma:.3g} y")
     ax.set_xlabel("x (units of the initial particle spacing dx)")
     ax.set_ylabel("y (units of dx)")
     ax.set_aspect("equal")
-    ax.set_title(f"(a) sheared bimaterial block: lattice, shear x += {GAMMA} y, then random displacement "
-                 f"U(-{DELTA_HEADLINE}, {DELTA_HEADLINE}) dx per coordinate ({len(pos)} particles)", fontsize=10)
-    ax.legend(fontsize=8, loc="lower right", framealpha=0.9)
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=7.5, loc="lower right", framealpha=0.9)
+
+
+def plot_deformed(rows, key_rows, sets, methods, outdir, lammps_shear=None):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    tops = [((2, "two materials", DELTA_HEADLINE), GAMMA,
+             f"(a) synthetic sheared bimaterial block: lattice, shear x += {GAMMA} y, then random displacement "
+             f"U(-{DELTA_HEADLINE}, {DELTA_HEADLINE}) dx per coordinate")]
+    if (2, LAMMPS_BLOCK, None) in sets:
+        tops.append(((2, LAMMPS_BLOCK, None), lammps_shear,
+                     f"(b) pair dsph run (in.sheared-block): water | light oil, Couette shear to strain "
+                     f"{lammps_shear:.3f}; particles after the run"))
+    fig = plt.figure(figsize=(16, 6.5 + 5.2 * len(tops)))
+    grid = fig.add_gridspec(1 + len(tops), 3, height_ratios=[1.15] * len(tops) + [1.6])
+    for row, (key, gamma, title) in enumerate(tops):
+        pos, material, interface, inner, flags = sets[key]
+        plot_particles(fig.add_subplot(grid[row, :]), pos, material, interface, flags, gamma,
+                       title + f" ({len(pos)} particles)")
+    letters = "bcd" if len(tops) == 1 else "cde"
     # (b), (c) interface errors against the distortion
     sweep = [r for r in rows if r["dim"] == 2 and r["block"] == "two materials" and r["field"] == "linear"
              and r["subset"] == "interface"]
     names = {"self": "DSPH x_k = x_j (self)", "nearest": "DSPH x_k1 (nearest)", "second": "DSPH x_k2 (second)"}
-    for col, (quantity, letter, what) in enumerate((("f_L2", "b", "f"), ("grad_L2", "c", "grad f"))):
-        ax = fig.add_subplot(grid[1, col])
+    for col, (quantity, letter, what) in enumerate((("f_L2", letters[0], "f"), ("grad_L2", letters[1], "grad f"))):
+        ax = fig.add_subplot(grid[len(tops), col])
         for label, _, _ in methods:
             pts = sorted((r["delta"], r[quantity]) for r in sweep if r["method"] == label)
             colour, marker = STYLE[label]
@@ -453,7 +526,7 @@ def plot_deformed(rows, key_rows, sets, methods, outdir):
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
     # (d) the measures of "hard to find"
-    ax = fig.add_subplot(grid[1, 2])
+    ax = fig.add_subplot(grid[len(tops), 2])
     krows = sorted((r for r in key_rows if r["dim"] == 2 and r["block"] == "two materials"), key=lambda r: r["delta"])
     d = [r["delta"] for r in krows]
     for key, label, colour in (("tie_second", "exact tie for x_k2", "tab:pink"),
@@ -464,7 +537,7 @@ def plot_deformed(rows, key_rows, sets, methods, outdir):
         ax.plot(d, [100.0 * r[key] / r["interface"] for r in krows], "o-", color=colour, label=label)
     ax.set_xlabel("random displacement amplitude delta (units of dx)")
     ax.set_ylabel("share of interface particles (%)")
-    ax.set_title("(d) where x_k1 / x_k2 are hard to find (x_k = x_j needs no search)", fontsize=10)
+    ax.set_title(f"({letters[2]}) where x_k1 / x_k2 are hard to find (x_k = x_j needs no search)", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -478,8 +551,10 @@ def plot_deformed(rows, key_rows, sets, methods, outdir):
 # Output
 
 def fmt(value):
+    if value is None:
+        return "-"
     if isinstance(value, float):
-        return f"{value:.3e}"
+        return f"{value:g}" if value == round(value, 3) else f"{value:.3e}"
     return str(value)
 
 
@@ -512,6 +587,24 @@ def summary_table(rows, labels):
                    + " | ".join(f"{sel[m]['f_L2']:.2e}" for m in labels) + " | "
                    + " | ".join(f"{sel[m]['grad_L2']:.2e}" for m in labels)
                    + f" | {sel[labels[0]]['count']} | {sel['DSPH']['fallbacks']} |")
+    return "\n".join(out)
+
+
+def deformed_summary(rows, labels):
+    """Interface errors on the deformed sets, one row per set and field."""
+    out = ["| dim | block | delta (dx) | field | subset | particles | " + " | ".join(f"f L2 {m}" for m in labels)
+           + " | " + " | ".join(f"grad L2 {m}" for m in labels) + " | self fallbacks |",
+           "|" + "---|" * (7 + 2 * len(labels))]
+    keys = []
+    for r in rows:
+        key = (r["dim"], r["block"], r["delta"], r["field"], r["subset"])
+        if r["subset"] != "all" and key not in keys:
+            keys.append(key)
+    for key in keys:
+        sel = {r["method"]: r for r in rows if (r["dim"], r["block"], r["delta"], r["field"], r["subset"]) == key}
+        out.append(f"| {key[0]}D | {key[1]} | {fmt(key[2])} | {key[3]} | {key[4]} | {sel['self']['count']} | "
+                   + " | ".join(f"{sel[m]['f_L2']:.2e}" for m in labels) + " | "
+                   + " | ".join(f"{sel[m]['grad_L2']:.2e}" for m in labels) + f" | {sel['self']['fallbacks']} |")
     return "\n".join(out)
 
 
@@ -577,6 +670,8 @@ def main():
     ap.add_argument("--out", required=True, help="output folder")
     ap.add_argument("--quick", action="store_true", help="the same numbers, no figures")
     ap.add_argument("--check", action="store_true", help="assert the locked numbers")
+    ap.add_argument("--lammps-dump", help="dump of in.sheared-block (a pair dsph run): adds its particles "
+                    "to the large-deformation comparison")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
 
@@ -586,7 +681,16 @@ def main():
         fig_methods = FIG1_METHODS + ([ADAPTIVE] if adaptive else [])
         def_methods = DEFORMED_METHODS + ([ADAPTIVE] if adaptive else [])
         fig_rows, lines = fig1_cases(tool, fig_methods, np.random.default_rng(SEED))
-        def_rows, key_rows, sets = deformed_runs(tool, def_methods)
+        blocks = list(synthetic_blocks())
+        lammps_shear = None
+        if args.lammps_dump:
+            blocks.append(lammps_block(args.lammps_dump))
+            info = blocks[-1]["info"]
+            lammps_shear = info["shear"]
+            print(f"pair dsph run ({args.lammps_dump}): {info['particles']} particles, spacing {info['dx_m']:g} m, "
+                  f"measured shear {info['shear']:.4f}, non-affine displacement RMS {info['nonaffine_rms']:.3f} dx, "
+                  f"max {info['nonaffine_max']:.3f} dx")
+        def_rows, key_rows, sets = deformed_runs(tool, def_methods, blocks)
         runs = tool.runs
 
     labels = [m[0] for m in fig_methods]
@@ -601,14 +705,20 @@ def main():
     print("Fig. 1, interface particles, relative L2 errors:")
     print(summary)
 
-    headline = [r for r in def_rows if r["delta"] == DELTA_HEADLINE or r["delta"] == 0.0]
+    headline = [r for r in def_rows if r["delta"] in (None, 0.0, DELTA_HEADLINE)]
     def_note = (f"Sheared block: simple shear x += {GAMMA} y of a lattice (spacing dx, h = {H / DX:g} dx), then a random "
                 "displacement U(-delta, delta) dx per coordinate. Material by reference position; errors as in "
-                "fig1-errors.md, over particles whose support lies inside the block.")
-    text = write_table(args.out, "fig1-deformed", headline, "Large deformation: DSPH key points on the same particles",
-                       [def_note])
+                "fig1-errors.md, over particles whose support lies inside the block. `pair dsph run`: the particles "
+                "of in.sheared-block after its run (delta '-'), same fields and norms.")
+    write_table(args.out, "fig1-deformed", headline, "Large deformation: DSPH key points on the same particles",
+                [def_note])
+    dsummary = deformed_summary(def_rows, [m[0] for m in def_methods])
+    with open(os.path.join(args.out, "fig1-deformed-summary.md"), "w") as handle:
+        handle.write("# Large deformation: relative L2 errors at interface particles, one row per set\n\n"
+                     + def_note + "\n\n" + dsummary + "\n")
     print()
-    print(text)
+    print("Large deformation, relative L2 errors:")
+    print(dsummary)
     with open(os.path.join(args.out, "fig1-deformed-sweep.csv"), "w", newline="") as handle:
         writer = csv.DictWriter(handle, fieldnames=list(def_rows[0].keys()))
         writer.writeheader()
@@ -628,7 +738,8 @@ def main():
 
     figures = []
     if not args.quick:
-        figures = plot_fig1(lines, fig_methods, args.out) + plot_deformed(def_rows, key_rows, sets, def_methods, args.out)
+        figures = plot_fig1(lines, fig_methods, args.out) + plot_deformed(def_rows, key_rows, sets, def_methods, args.out,
+                                                                     lammps_shear)
     print()
     print(f"dsph-approx runs: {runs}; adaptive column: {'yes' if adaptive else 'no (tool lacks it)'}; "
           f"figures: {', '.join(figures) if figures else 'none (--quick)'}")

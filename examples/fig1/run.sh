@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fig. 1 of the seed paper in 2D and 3D, and the key point after a large deformation:
 # writes the tables (CSV + Markdown) and the figures (PNG) into $DSPH_OUT.
+# The large deformation includes the particles of a pair dsph run (in.sheared-block).
 # usage: DSPH_ROOT=/work/main DSPH_OUT=<dir> [DSPH_APPROX=<dsph-approx>] examples/fig1/run.sh
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -8,4 +9,9 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 : "${DSPH_OUT:?set DSPH_OUT to the output folder}"
 approx=${DSPH_APPROX:-$DSPH_ROOT/build/dsph-approx}
 mkdir -p "$DSPH_OUT"
-/usr/bin/python3 "$here/fig1.py" --approx "$approx" --out "$DSPH_OUT" --check
+rm -f "$DSPH_OUT/sheared-block.dump"
+echo "fig1: pair dsph run of the sheared block (in.sheared-block, log: $DSPH_OUT/log.lammps)"
+"$DSPH_ROOT/dsph" lmp -in "$here/in.sheared-block" -var out "$DSPH_OUT" -var potentials "$DSPH_ROOT/potentials" \
+  -log "$DSPH_OUT/log.lammps" -screen none
+/usr/bin/python3 "$here/fig1.py" --approx "$approx" --out "$DSPH_OUT" --check \
+  --lammps-dump "$DSPH_OUT/sheared-block.dump"

@@ -52,10 +52,11 @@ void to_voigt(const Eigen::Matrix3d &m, double *c)
 /* ---------------------------------------------------------------------- */
 
 PairDSPH::PairDSPH(LAMMPS *lmp) :
-    Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph), summation(false),
-    viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0), xsph_epsilon(0.0),
-    fix(nullptr), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
-    sound_speed(nullptr), stress_over_rho2(nullptr), artificial(nullptr), summed_density(nullptr)
+    Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph),
+    jump_threshold(dsph::kDefaultJumpThreshold), summation(false), viscosity_alpha(0.0),
+    viscosity_beta(0.0), artificial_stress_epsilon(0.0), xsph_epsilon(0.0), fix(nullptr), nmax(0),
+    material(nullptr), volume(nullptr), pressure(nullptr), sound_speed(nullptr),
+    stress_over_rho2(nullptr), artificial(nullptr), summed_density(nullptr)
 {
   restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
   one_coeff = 1;
@@ -99,6 +100,8 @@ void PairDSPH::settings(int narg, char **arg)
   viscosity_alpha = viscosity_beta = 0.0;
   artificial_stress_epsilon = xsph_epsilon = 0.0;
 
+  jump_threshold = dsph::kDefaultJumpThreshold;
+  bool have_threshold = false;
   int iarg = 1;
   auto need = [&](int nvalues) {
     if (iarg + nvalues >= narg)
@@ -114,11 +117,19 @@ void PairDSPH::settings(int narg, char **arg)
     const std::string keyword = arg[iarg];
     if (keyword == "interface") {
       need(1);
-      dsph::Method probe;
       if (!dsph::parse_method(arg[iarg + 1], interface_method))
         error->all(FLERR, iarg + 1,
-                   "Unknown pair style dsph interface {} (allowed: isph, cspm, dsph{})",
-                   arg[iarg + 1], dsph::parse_method("adaptive", probe) ? ", adaptive" : "");
+                   "Unknown pair style dsph interface {} (allowed: isph, cspm, dsph, adaptive)",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (keyword == "jump_threshold") {
+      need(1);
+      jump_threshold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!dsph::is_valid_jump_threshold(jump_threshold))
+        error->all(FLERR, iarg + 1,
+                   "Pair style dsph jump_threshold must be a positive number, got {}",
+                   arg[iarg + 1]);
+      have_threshold = true;
       iarg += 2;
     } else if (keyword == "density") {
       need(1);
@@ -149,11 +160,13 @@ void PairDSPH::settings(int narg, char **arg)
       iarg += 2;
     } else {
       error->all(FLERR, iarg,
-                 "Unknown pair style dsph keyword {} (allowed: interface, density, viscosity, "
-                 "artificial_stress, xsph)",
+                 "Unknown pair style dsph keyword {} (allowed: interface, jump_threshold, density, "
+                 "viscosity, artificial_stress, xsph)",
                  keyword);
     }
   }
+  if (have_threshold && interface_method != dsph::Method::adaptive)
+    error->all(FLERR, "Pair style dsph keyword jump_threshold applies to interface adaptive only");
 }
 
 /* ----------------------------------------------------------------------
@@ -355,8 +368,9 @@ void PairDSPH::sum_density()
     const int jnum = list->numneigh[i];
     candidates.resize(jnum);
     for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
-    summed_density[i] =
-        dsph::approximate(kernel, interface_method, view, i, candidates.data(), jnum).f;
+    summed_density[i] = dsph::approximate(kernel, interface_method, view, i, candidates.data(),
+                                          jnum, -1, jump_threshold)
+                            .f;
   }
   // Replaced only after every sum is done: the sums read the old densities.
   for (int ii = 0; ii < list->inum; ++ii) {
@@ -405,7 +419,7 @@ void PairDSPH::compute(int eflag, int vflag)
     candidates.resize(jnum);
     for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
     const dsph::VelocityGradient gradient = dsph::approximate_velocity_gradient(
-        kernel, interface_method, view, vest[0], i, candidates.data(), jnum);
+        kernel, interface_method, view, vest[0], i, candidates.data(), jnum, -1, jump_threshold);
     Eigen::Matrix3d L;
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) L(a, b) = gradient.L[a][b];

@@ -52,6 +52,7 @@ class PairDSPH : public Pair {
  private:
   double cutoff;
   dsph::Method interface_method;
+  double jump_threshold;    // interface adaptive only
   bool summation;
   double viscosity_alpha, viscosity_beta;
   double artificial_stress_epsilon;

@@ -278,12 +278,12 @@ TEST(PairDsphRestart, RestartContinuesExactly)
 // ---------------------------------------------------------------------------------------
 // (f) One material: DSPH acts only at interfaces, so dsph == cspm.
 
-TEST(PairDsphSingleMaterial, DsphAndCspmGiveIdenticalResults)
+TEST(PairDsphSingleMaterial, DsphAdaptiveAndCspmGiveIdenticalResults)
 {
   const std::string materials = materials_file();
-  std::vector<AtomRecord> results[2];
-  const char* methods[2] = {"dsph", "cspm"};
-  for (int m = 0; m < 2; ++m) {
+  std::vector<AtomRecord> results[3];
+  const char* methods[3] = {"dsph", "cspm", "adaptive"};
+  for (int m = 0; m < 3; ++m) {
     LammpsSession lmp;
     // Both types map to one material name: one material, no interface.
     ASSERT_EQ(
@@ -296,6 +296,7 @@ TEST(PairDsphSingleMaterial, DsphAndCspmGiveIdenticalResults)
     results[m] = records(lmp);
   }
   EXPECT_EQ(dsph_test::worst_column_difference(results[0], results[1]), 0.0);
+  EXPECT_EQ(dsph_test::worst_column_difference(results[2], results[1]), 0.0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -422,6 +423,27 @@ TEST(PairDsphErrors, DensityBecomingNonPositiveStopsNamingAtomAndStep)
                    "velocity all set v_ex v_ey 0.0 units box\ntimestep 0.1\nrun 5\n");
   expect_error(error, {"atom", "at step 1", "density"});
   EXPECT_EQ(error.find("nan"), std::string::npos) << error;
+}
+
+}  // namespace
+
+namespace {
+
+// interface adaptive picks DSPH where the velocity is discontinuous in gradient: exact
+// here too (on one material it equals CSPM: PairDsphSingleMaterial).
+TEST(PairDsphAdaptive, ExactStrainRateAcrossTheInterface)
+{
+  const StrainRateErrors e = strain_rate_errors("adaptive");
+  EXPECT_GT(e.interfaces, 50);
+  EXPECT_LT(e.worst_interface, 1e-10);
+  std::printf("measured: adaptive worst interface strain-rate error %.3g\n", e.worst_interface);
+}
+
+TEST(PairDsphErrors, JumpThresholdNeedsAdaptiveAndAPositiveValue)
+{
+  expect_error(block_with("pair_style dsph 2.6 jump_threshold 2\n"), {"applies to interface adaptive only"});
+  expect_error(block_with("pair_style dsph 2.6 interface adaptive jump_threshold 0\n"),
+               {"jump_threshold must be a positive number"});
 }
 
 }  // namespace

@@ -164,9 +164,13 @@ TEST(PairDsphDensity, SummationWithDsphIsExactAtTheInterfaceOfFluidsAtRest)
     worst = std::max(worst, std::fabs(r.values[kRho] - rho0) / rho0);
     worst_speed = std::max(worst_speed, std::hypot(r.values[kV], r.values[kV + 1]));
   }
+  std::printf("measured: dsph summation, worst density error %.3g over %d interface particles\n", worst, interfaces);
   EXPECT_GT(interfaces, 50);
   EXPECT_LT(worst, 1e-12);        // every particle, the interface included
   EXPECT_LT(worst_speed, 1e-12);  // and nothing moves
+  // Thermo outputs at rest: no strain rate; the CFL step 0.3 h / c = 0.3 * 1.3 / 10.
+  EXPECT_EQ(fix_global(lmp, 2), 0.0);
+  EXPECT_NEAR(fix_global(lmp, 3), 0.039, 1e-12);
 }
 
 TEST(PairDsphDensity, StockRhosumAndIsphSummationAreSmearedAtTheInterface)
@@ -189,14 +193,18 @@ TEST(PairDsphDensity, StockRhosumAndIsphSummationAreSmearedAtTheInterface)
     const auto* rho = static_cast<const double*>(lammps_extract_atom(h, "rho"));
     std::vector<AtomRecord> atoms;
     for (int i = 0; i < nlocal; ++i) atoms.push_back({i, type[i], {x[i][0], x[i][1], x[i][2], 0, 0, 0, rho[i]}});
-    EXPECT_GT(interface_density_error(atoms), 0.1);
+    const double stock_error = interface_density_error(atoms);
+    std::printf("measured: stock sph/rhosum interface density error %.3g\n", stock_error);
+    EXPECT_GT(stock_error, 0.1);
   }
   LammpsSession isph;
   ASSERT_EQ(isph.command(dsph_test::two_layer_block(0.0, 2.0, 1.0) +
                          "pair_style dsph 2.6 interface isph density summation\npair_coeff * * " + materials_file() +
                          " heavy light\nfix int all dsph\nfix 2d all enforce2d\ntimestep 0.01\nrun 1\n"),
             "");
-  EXPECT_GT(interface_density_error(records(isph)), 0.1);
+  const double isph_error = interface_density_error(records(isph));
+  std::printf("measured: pair dsph interface isph density error %.3g\n", isph_error);
+  EXPECT_GT(isph_error, 0.1);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -228,6 +236,19 @@ TEST(PairDsphImpact, LinearMomentumIsConservedToRoundOffOver100Steps)
   double scale = 0.0;
   const auto p = momentum(atoms, &scale);
   for (int a = 0; a < 3; ++a) EXPECT_LT(std::fabs(p[a] - p0[a]), 1e-12 * scale0) << "component " << a;
+  std::printf("measured: momentum change after 100 steps %.3g %.3g (scale sum m|v| = %.6g)\n", p[0] - p0[0],
+              p[1] - p0[1], scale0);
+
+  // Total energy: the pair terms conserve it exactly in time-continuous form; what is left
+  // is the first-order time integration of e, rho and s (measured 0.12% here).
+  const double energy0 = 0.5 * 11.0 * 32.0;  // the projectile's kinetic energy, e = 0
+  double energy = 0.0;
+  for (const auto& r : atoms) {
+    const double m = r.type == 1 ? 8.0 : 11.0;
+    energy += 0.5 * m * (r.values[kV] * r.values[kV] + r.values[kV + 1] * r.values[kV + 1]) + r.values[kRho + 1];
+  }
+  std::printf("measured: total energy %.9g, initial %.9g\n", energy, energy0);
+  EXPECT_LT(std::fabs(energy - energy0), 5e-3 * energy0);
 
   // Something happened: the plate took up momentum and the projectile yielded.
   double plate_py = 0.0, max_plastic = 0.0;
@@ -272,7 +293,9 @@ TEST(PairDsphRestart, RestartContinuesExactly)
   const auto continued = records(second);
   ASSERT_EQ(continued.size(), expected.size());
   std::string where;
-  EXPECT_LT(dsph_test::worst_column_difference(expected, continued, &where), 1e-12) << where;
+  const double worst = dsph_test::worst_column_difference(expected, continued, &where);
+  std::printf("measured: restart vs straight, worst column-relative difference %.3g\n", worst);
+  EXPECT_LT(worst, 1e-12) << where;
 }
 
 // ---------------------------------------------------------------------------------------

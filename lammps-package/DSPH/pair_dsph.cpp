@@ -267,6 +267,9 @@ void PairDSPH::init_style()
     if (!atom->mass_setflag[itype])
       error->all(FLERR, "Pair style dsph: mass of atom type {} is not set", itype);
 
+  if (force->pair != this)
+    error->all(FLERR,
+               "Pair style dsph cannot be a sub-style of pair_style hybrid or hybrid/overlay");
   const auto fixes = modify->get_fix_by_style("^dsph$");
   if (fixes.size() != 1)
     error->all(FLERR,

@@ -452,6 +452,44 @@ TEST(PairDsphErrors, DensityBecomingNonPositiveStopsNamingAtomAndStep)
 
 namespace {
 
+// The virial tallied per pair equals sum_i x_i . f_i (free boundaries, pair forces only).
+TEST(PairDsphVirial, PressureTensorEqualsTheSumOfPositionTimesForce)
+{
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.command(dsph_test::impact_script(materials_file(), "interface dsph viscosity 1.0 1.0") +
+                        "compute vir all pressure NULL virial\nthermo_style custom step c_vir[1] c_vir[2] c_vir[4]\n"
+                        "run 30\n"),
+            "");
+  void* h = lmp.handle();
+  const int nlocal = static_cast<int>(lammps_extract_setting(h, "nlocal"));
+  auto** x = static_cast<double**>(lammps_extract_atom(h, "x"));
+  auto** f = static_cast<double**>(lammps_extract_atom(h, "f"));
+  double sum[3] = {0.0, 0.0, 0.0};  // xx, yy, xy
+  for (int i = 0; i < nlocal; ++i) {
+    sum[0] += x[i][0] * f[i][0];
+    sum[1] += x[i][1] * f[i][1];
+    sum[2] += x[i][0] * f[i][1];
+  }
+  auto* boxlo = static_cast<double*>(lammps_extract_global(h, "boxlo"));
+  auto* boxhi = static_cast<double*>(lammps_extract_global(h, "boxhi"));
+  const double area = (boxhi[0] - boxlo[0]) * (boxhi[1] - boxlo[1]);
+  auto* pressure = static_cast<double*>(lammps_extract_compute(h, "vir", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR));
+  ASSERT_NE(pressure, nullptr);
+  const double scale = std::fabs(sum[0]) + std::fabs(sum[1]);
+  EXPECT_GT(scale, 1.0);
+  EXPECT_NEAR(pressure[0] * area, sum[0], 1e-10 * scale);
+  EXPECT_NEAR(pressure[1] * area, sum[1], 1e-10 * scale);
+  EXPECT_NEAR(pressure[3] * area, sum[2], 1e-10 * scale);
+}
+
+TEST(PairDsphErrors, NotASubStyleOfHybrid)
+{
+  expect_error(block_with("pair_style hybrid/overlay dsph 2.6 zero 2.6\npair_coeff * * zero\n"
+                          "pair_coeff * * dsph " +
+                          materials_file() + " heavy light\nfix int all dsph\nrun 0\n"),
+               {"cannot be a sub-style of pair_style hybrid"});
+}
+
 // interface adaptive picks DSPH where the velocity is discontinuous in gradient: exact
 // here too (on one material it equals CSPM: PairDsphSingleMaterial).
 TEST(PairDsphAdaptive, ExactStrainRateAcrossTheInterface)

@@ -319,9 +319,11 @@ void PairDSPH::point_volume(int i)
   const int itype = atom->type[i];
   const double rho = atom->rho[i];
   if (!(rho > 0.0) || !std::isfinite(rho))
-    error->one(FLERR,
-               "Pair style dsph: atom {} has non-positive or non-finite density {} at step {}",
-               atom->tag[i], rho, update->ntimestep);
+    error->one(
+        FLERR,
+        "Pair style dsph: atom {} has non-positive or non-finite density {} at step {} (every "
+        "atom needs rho > 0: set ... sph/rho, or a smaller time step)",
+        atom->tag[i], rho, update->ntimestep);
   material[i] = type_material[itype];
   volume[i] = atom->mass[itype] / rho;
 }

@@ -74,6 +74,7 @@ FixDSPH::FixDSPH(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = 0;
   maxexchange = NCOLUMNS + NPRIVATE;
+  create_attribute = 1;    // set_arrays() zeroes the state of atoms created later
 
   FixDSPH::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);

@@ -47,6 +47,12 @@ void to_voigt(const Eigen::Matrix3d &m, double *c)
   c[5] = m(1, 2);
 }
 
+// The particle spacing a volume stands for, V^(1/d) (sqrt and cbrt are cheaper than pow).
+double spacing_of(double volume, int dim)
+{
+  return dim == 2 ? std::sqrt(volume) : std::cbrt(volume);
+}
+
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -476,8 +482,7 @@ void PairDSPH::compute(int eflag, int vflag)
       Eigen::Matrix3d pair_tensor = Si + from_voigt(stress_over_rho2[j]);
       if (artificial_stress_epsilon > 0.0) {
         // f = W(r) / W(mean spacing), the spacing from the particle volumes.
-        const double spacing =
-            0.5 * (std::pow(volume[i], 1.0 / dim) + std::pow(volume[j], 1.0 / dim));
+        const double spacing = 0.5 * (spacing_of(volume[i], dim) + spacing_of(volume[j], dim));
         const double ratio = kernel.value(r) / kernel.value(spacing);
         pair_tensor += (Ri + from_voigt(artificial[j])) * (ratio * ratio * ratio * ratio);
       }
@@ -491,8 +496,10 @@ void PairDSPH::compute(int eflag, int vflag)
       f[i][1] += force(1);
       f[i][2] += force(2);
       desph[i] -= 0.5 * force.dot(vij);
-      const double weight = mj / (0.5 * (rho[i] + rho[j])) * kernel.value(r);
-      for (int a = 0; a < 3; ++a) xsph[a] -= weight * vij(a);
+      if (xsph_epsilon > 0.0) {
+        const double weight = mj / (0.5 * (rho[i] + rho[j])) * kernel.value(r);
+        for (int a = 0; a < 3; ++a) xsph[a] -= weight * vij(a);
+      }
       if (evflag)
         ev_tally_xyz_full(i, 0.0, 0.0, force(0), force(1), force(2), xij(0), xij(1), xij(2));
     }

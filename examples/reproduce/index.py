@@ -22,10 +22,12 @@ def describe(path):
     name = os.path.basename(path)
     if name.endswith(".md"):
         with open(path) as handle:
-            for line in handle:
-                if line.startswith("#"):
-                    return "table (Markdown)", line.lstrip("#").strip()
-        return "table (Markdown)", ""
+            lines = [line.strip() for line in handle if line.strip()]
+        titles = [line.lstrip("#").strip() for line in lines if line.startswith("#")]
+        if titles:
+            return "table (Markdown)", titles[0]
+        # No heading: the table's own header row says what it holds.
+        return "table (Markdown)", ("columns: " + lines[0].strip("| ")) if lines else "empty"
     if name.endswith(".csv"):
         with open(path, newline="") as handle:
             rows = list(csv.reader(handle))
@@ -38,6 +40,10 @@ def describe(path):
         return "figure (PNG)", f"{width} x {height} px"
     if name == "run.log":
         return "log", "everything the example's run.sh printed"
+    if name.startswith("log.lammps"):
+        return "LAMMPS log", f"{os.path.getsize(path)} bytes"
+    if name.endswith(".dump"):
+        return "LAMMPS dump", f"{os.path.getsize(path)} bytes"
     return "other", f"{os.path.getsize(path)} bytes"
 
 

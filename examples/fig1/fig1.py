@@ -13,12 +13,14 @@ adaptive.  Writes fig1-errors.{csv,md}, fig1-summary.md and fig1-<dim>-<shape>.p
 Part 2, large deformation: a sheared bimaterial block (simple shear plus a random
 displacement) and a sheared three-material block; DSPH with x_k = x_j (self), x_k1
 (nearest) and x_k2 (second) on the same particles, plus measurements of why x_k1 is hard
-to find.  Writes fig1-deformed.{csv,md}, fig1-keypoints.{csv,md}, fig1-deformed-sweep.csv
-and fig1-deformed.png.
+to find; with --lammps-dump also the particles of a pair dsph run (in.sheared-block).
+Writes fig1-deformed{,-summary}.md, fig1-deformed.csv, fig1-keypoints.{csv,md},
+fig1-deformed-sweep.csv and fig1-deformed.png.
 
-usage: fig1.py --approx PATH/dsph-approx --out DIR [--quick] [--check]
-  --quick  the same numbers, no figures (what the CTest runs)
-  --check  assert the numbers the tests lock (exit 1 and name the failed check otherwise)
+usage: fig1.py --approx PATH/dsph-approx --out DIR [--quick] [--check] [--lammps-dump FILE]
+  --quick        the same numbers, no figures (what the CTest runs)
+  --check        assert the numbers the tests lock (exit 1 and name the failed check otherwise)
+  --lammps-dump  the dump of in.sheared-block (frames: first and last step)
 """
 import argparse
 import csv
@@ -32,7 +34,6 @@ import numpy as np
 # Lengths are in units of the lattice spacing dx (dimensionless); fields are dimensionless.
 DX = 1.0
 H = 1.3 * DX  # smoothing length; the support is 2H = 2.6 dx
-VOLUME = DX  # per-particle volume dx^d (set per dimension below)
 JITTER = 0.2  # jittered sets: each coordinate moved by U(-0.2, 0.2) dx
 EDGE_MARGIN = 3.0  # "all" particles: at least this far (dx) from the box edge (full support)
 X_PLANE = 0.2  # planar interface x = 0.2 (between lattice columns, off centre)

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# ./dsph run two-layer-fluid: the two-layer hydrostatic column (density ratios 2 and 10) with
+# the stock sph/rhosum + sph/taitwater and with pair dsph (interface isph, cspm, dsph; density
+# summation and continuity), then the error table and one plot per ratio.  A run that stops
+# with an error is kept in the table as failed (its log says why); the others go on.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+: "${DSPH_ROOT:?set DSPH_ROOT to the project root}"
+: "${DSPH_OUT:?set DSPH_OUT to the output folder}"
+cd "$DSPH_OUT"
+/usr/bin/python3 "$here/make_data.py" "$DSPH_OUT"
+lmp() { "$DSPH_ROOT/dsph" lmp -screen none "$@" > /dev/null 2>&1 || echo "  (stopped with an error, see its log)"; }
+
+runs=()
+for ratio in 2 10; do
+  light=$([ "$ratio" = 2 ] && echo light_half || echo light_tenth)
+  tag=r$ratio-stock
+  echo "ratio $ratio: stock"
+  rm -f "two-layer-$tag.dump"
+  lmp -in "$here/in.two-layer-fluid.stock" -var data "two-layer-ratio$ratio.data" \
+    -var rho_light $((1000 / ratio)) -var out "$DSPH_OUT" -var tag $tag -log "two-layer-$tag.log"
+  runs+=("$ratio:stock:$DSPH_OUT/two-layer-$tag")
+  for density in summation continuity; do
+    for mode in isph cspm dsph; do
+      tag=r$ratio-$mode-$density
+      echo "ratio $ratio: dsph $mode $density"
+      rm -f "two-layer-$tag.dump"
+      lmp -in "$here/in.two-layer-fluid.dsph" -var data "two-layer-ratio$ratio.data" \
+        -var light $light -var mode $mode -var density $density \
+        -var potentials "$DSPH_ROOT/potentials" -var out "$DSPH_OUT" -var tag $tag -log "two-layer-$tag.log"
+      runs+=("$ratio:$mode $density:$DSPH_OUT/two-layer-$tag")
+    done
+  done
+done
+/usr/bin/python3 "$here/analyse.py" "$DSPH_OUT" "${runs[@]}"

@@ -31,12 +31,13 @@ static constexpr int NCOLUMNS = 6;
 
 ComputeDSPHApprox::ComputeDSPHApprox(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), variable_name(nullptr), ivariable(-1), cutoff(0.0), ghost_range(0.0),
-    method(dsph::Method::dsph), key_point(dsph::KeyPoint::self), list(nullptr), nmax(0),
-    output(nullptr), sample(nullptr), volume(nullptr), counts{0.0, 0.0}
+    method(dsph::Method::dsph), key_point(dsph::KeyPoint::self),
+    jump_threshold(dsph::kDefaultJumpThreshold), list(nullptr), nmax(0), output(nullptr),
+    sample(nullptr), volume(nullptr), counts{0.0, 0.0}
 {
   if (narg < 8)
-    utils::missing_cmd_args(FLERR, "compute dsph/approx (needs v_name cutoff RC method M [xk K])",
-                            error);
+    utils::missing_cmd_args(
+        FLERR, "compute dsph/approx (needs v_name cutoff RC method M [xk K] [threshold T])", error);
   if (!atom->rho_flag)
     error->all(FLERR,
                "Compute dsph/approx requires an atom style with per-atom density (atom_style sph)");
@@ -48,7 +49,7 @@ ComputeDSPHApprox::ComputeDSPHApprox(LAMMPS *lmp, int narg, char **arg) :
         arg[3]);
   variable_name = utils::strdup(arg[3] + 2);
 
-  bool have_cutoff = false, have_method = false, have_xk = false;
+  bool have_cutoff = false, have_method = false, have_xk = false, have_threshold = false;
   for (int iarg = 4; iarg < narg; iarg += 2) {
     if (iarg + 1 >= narg)
       utils::missing_cmd_args(FLERR, fmt::format("compute dsph/approx {}", arg[iarg]), error);
@@ -63,24 +64,35 @@ ComputeDSPHApprox::ComputeDSPHApprox(LAMMPS *lmp, int narg, char **arg) :
     } else if (keyword == "method") {
       if (!dsph::parse_method(value, method))
         error->all(FLERR, iarg + 1,
-                   "Unknown compute dsph/approx method {} (allowed: isph, cspm, dsph)", value);
+                   "Unknown compute dsph/approx method {} (allowed: isph, cspm, dsph, adaptive)",
+                   value);
       have_method = true;
     } else if (keyword == "xk") {
       if (!dsph::parse_key_point(value, key_point))
         error->all(FLERR, iarg + 1,
                    "Unknown compute dsph/approx xk {} (allowed: self, nearest, second)", value);
       have_xk = true;
+    } else if (keyword == "threshold") {
+      jump_threshold = utils::numeric(FLERR, value, false, lmp);
+      if (!dsph::is_valid_jump_threshold(jump_threshold))
+        error->all(FLERR, iarg + 1,
+                   "Compute dsph/approx threshold must be a positive finite number, got {}", value);
+      have_threshold = true;
     } else {
       error->all(FLERR, iarg,
-                 "Unknown compute dsph/approx keyword {} (allowed: cutoff, method, xk)", keyword);
+                 "Unknown compute dsph/approx keyword {} (allowed: cutoff, method, xk, threshold)",
+                 keyword);
     }
   }
   if (!have_cutoff)
     error->all(FLERR, "Compute dsph/approx needs the keyword cutoff (support radius)");
   if (!have_method)
-    error->all(FLERR, "Compute dsph/approx needs the keyword method (isph, cspm or dsph)");
+    error->all(FLERR,
+               "Compute dsph/approx needs the keyword method (isph, cspm, dsph or adaptive)");
   if (have_xk && method != dsph::Method::dsph)
     error->all(FLERR, "Compute dsph/approx keyword xk applies to method dsph only");
+  if (have_threshold && method != dsph::Method::adaptive)
+    error->all(FLERR, "Compute dsph/approx keyword threshold applies to method adaptive only");
 
   peratom_flag = 1;
   size_peratom_cols = NCOLUMNS;
@@ -253,7 +265,7 @@ void ComputeDSPHApprox::compute_peratom()
         key = find_key_point(i, candidates.data(), jnum);
     }
     const dsph::Approximation result =
-        dsph::approximate(kernel, method, view, i, candidates.data(), jnum, key);
+        dsph::approximate(kernel, method, view, i, candidates.data(), jnum, key, jump_threshold);
     row[0] = result.interface ? 1.0 : 0.0;
     row[1] = result.f;
     row[2] = result.grad[0];

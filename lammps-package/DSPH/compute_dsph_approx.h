@@ -18,7 +18,7 @@ ComputeStyle(dsph/approx,ComputeDSPHApprox);
 
 namespace LAMMPS_NS {
 
-// Applies the ISPH, CSPM or DSPH operator of the DSPH core to an atom-style variable:
+// Applies the ISPH, CSPM, DSPH or adaptive operator of the DSPH core to an atom-style variable:
 // per-atom array [interface, f, gx, gy, gz, fallback], global vector [interface, fallback].
 class ComputeDSPHApprox : public Compute {
  public:
@@ -39,6 +39,7 @@ class ComputeDSPHApprox : public Compute {
   double ghost_range;    // distance within which every atom is present as local or ghost
   dsph::Method method;
   dsph::KeyPoint key_point;
+  double jump_threshold;    // method adaptive: DSPH where its jump indicator exceeds this
   class NeighList *list;
 
   int nmax;

@@ -11,10 +11,9 @@ Set-up (README.md explains each choice):
   error      100 (approx - exact) / exact at the particle, exact = x_i^2 and 2 x_i
 
 Two tables are computed:
-  paper form  the explicit Taylor-expansion DSPH (src/dsph_liu1d.h), which is CSPM over the
-              whole support with each foreign sample replaced by a ghost value continued
-              from the evaluated side; evaluated here as `dsph-approx --method cspm` on a
-              per-particle ghost set.  This reproduces every printed entry.
+  paper form  the explicit Taylor-expansion DSPH of Liu et al. (src/dsph_liu1d.h), the
+              tool's `dsph-approx --method liu1d --xk nearest|second|self`, with the sampled
+              derivative in the input's dfdx column.  This reproduces every printed entry.
   contract    `dsph-approx --method dsph --xk nearest|second|self` (docs/method.md),
               shown for comparison.
 
@@ -58,19 +57,19 @@ def make_particles(c):
     return parts
 
 
-def write_csv(path, parts, values=None):
+def write_csv(path, parts):
+    """The particles with their sampled derivative (dfdx, read by --method liu1d only)."""
     with open(path, "w") as out:
-        out.write("id,x,y,z,volume,material,f\n")
-        for i, (x, m, f, _) in sorted(parts.items()):
-            v = f if values is None else values[i]
-            out.write(f"{i},{x!r},0,0,{DX!r},{m},{v!r}\n")
+        out.write("id,x,y,z,volume,material,f,dfdx\n")
+        for i, (x, m, f, dfdx) in sorted(parts.items()):
+            out.write(f"{i},{x!r},0,0,{DX!r},{m},{f!r},{dfdx!r}\n")
 
 
-def run_approx(exe, parts, workdir, tag, method, xk=None, values=None):
+def run_approx(exe, parts, workdir, tag, method, xk=None):
     """Run dsph-approx; return id -> (interface, fallback, f, gx)."""
     inp = os.path.join(workdir, f"{tag}.in.csv")
     outp = os.path.join(workdir, f"{tag}.out.csv")
-    write_csv(inp, parts, values)
+    write_csv(inp, parts)
     cmd = [exe, "--particles", inp, "--dim", "1", "--h", repr(H), "--method", method, "--out", outp]
     if xk:
         cmd += ["--xk", xk]
@@ -82,33 +81,6 @@ def run_approx(exe, parts, workdir, tag, method, xk=None, values=None):
     return res
 
 
-def key_point(parts, i, choice):
-    """The contract's key point: nearest / second-nearest foreign particle, ties by id."""
-    xi, mi = parts[i][0], parts[i][1]
-    foreign = sorted((abs(x - xi), j) for j, (x, m, _, _) in parts.items() if m != mi)
-    if choice == "nearest":
-        return foreign[0][1]
-    return foreign[1][1] if len(foreign) > 1 else foreign[0][1]
-
-
-def ghost_values(parts, i, choice, order):
-    """Foreign samples replaced by the continuation from particle i (src/dsph_liu1d.h)."""
-    xi, mi, fi, dfi = parts[i]
-    k = None if choice == "self" else key_point(parts, i, choice)
-    values = {}
-    for j, (xj, mj, fj, _) in parts.items():
-        if mj == mi:
-            values[j] = fj
-            continue
-        kk = j if k is None else k
-        xk, _, fk, dfk = parts[kk]
-        if order == 0:
-            values[j] = fi + (fj - fk)
-        else:
-            values[j] = fi + dfi * (xj - xi) + (fj - fk - dfk * (xj - xk))
-    return values
-
-
 def rel(approx, exact):
     return 100.0 * (approx - exact) / exact
 
@@ -116,15 +88,9 @@ def rel(approx, exact):
 def paper_form(exe, parts, workdir, tag):
     table = {}
     for label, choice in CHOICES:
-        fs, ds = [], []
-        for i in EVALUATED:
-            xi, _, fi, dfi = parts[i]
-            r0 = run_approx(exe, parts, workdir, f"{tag}-{choice}-{i}-f", "cspm", values=ghost_values(parts, i, choice, 0))
-            r1 = run_approx(exe, parts, workdir, f"{tag}-{choice}-{i}-d", "cspm", values=ghost_values(parts, i, choice, 1))
-            fs.append(rel(r0[i][2], fi))
-            ds.append(rel(r1[i][3], dfi))
-        table[(label, "f")] = fs
-        table[(label, "dfdx")] = ds
+        r = run_approx(exe, parts, workdir, f"{tag}-liu1d-{choice}", "liu1d", xk=choice)
+        table[(label, "f")] = [rel(r[i][2], parts[i][2]) for i in EVALUATED]
+        table[(label, "dfdx")] = [rel(r[i][3], parts[i][3]) for i in EVALUATED]
     return table
 
 
@@ -194,8 +160,8 @@ def main():
     md.append(f"Set-up: ids 1..{N} at x_i = i*dx, dx = {DX:g}, V_j = dx, interface between 10 and 11, "
               f"cubic spline, h = {H / DX:g} dx; f = x^2 (evaluated side), C - x^2 (other side); "
               "error = 100 (approx - exact)/exact.\n")
-    md.append("Ours = explicit Taylor-expansion DSPH (src/dsph_liu1d.h), evaluated with "
-              "`dsph-approx --method cspm` on ghost sets. Contract = `dsph-approx --method dsph` "
+    md.append("Ours = explicit Taylor-expansion DSPH of Liu et al. (src/dsph_liu1d.h), "
+              "`dsph-approx --method liu1d --xk nearest|second|self`. Contract = `dsph-approx --method dsph` "
               "(docs/method.md). A match means equal when rounded to the printed digits.\n")
     md.append("| x_k | quantity | particle | paper | ours | ours (printed digits) | match | contract | contract match |")
     md.append("|---|---|---|---|---|---|---|---|---|")

@@ -1,5 +1,7 @@
 #include "dsph_sph.h"
 
+#include "dsph_operators.h"
+
 #include <cmath>
 #include <limits>
 
@@ -30,6 +32,19 @@ Eigen::Matrix3d artificial_stress(const Eigen::Matrix3d& sigma_over_rho2, double
     if (eigen.eigenvalues()(a) > 0.0) principal(a) = -epsilon * eigen.eigenvalues()(a);
   R = eigen.eigenvectors() * principal.asDiagonal() * eigen.eigenvectors().transpose();
   return R;
+}
+
+double number_density(const CubicSplineKernel& kernel, const double* x, int i, const int* candidates, int n_candidates)
+{
+  const double cutsq = kernel.support() * kernel.support();
+  double sum = kernel.value(0.0);
+  for (int n = 0; n < n_candidates; ++n) {
+    const int j = candidates[n];
+    if (j == i) continue;
+    const double rsq = distance_squared(x + 3 * i, x + 3 * j, kernel.dim());
+    if (rsq < cutsq) sum += kernel.value(std::sqrt(rsq));
+  }
+  return sum;
 }
 
 double stable_time_step(double cfl, double smoothing_length, double signal_speed, double acceleration)

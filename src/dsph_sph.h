@@ -14,6 +14,8 @@
 
 #include <Eigen/Dense>
 
+#include "dsph_kernel.h"
+
 namespace dsph {
 
 // Cauchy stress sigma = -p I + s (s deviatoric; tension positive).
@@ -40,6 +42,11 @@ Eigen::Matrix3d artificial_stress(const Eigen::Matrix3d& sigma_over_rho2, double
 // cfl * h / (c + |v|) and the force limit 0.25 sqrt(h / |a|), with h the smoothing
 // length (Monaghan 1992).  Infinity when neither limits (c + |v| = 0 and a = 0).
 double stable_time_step(double cfl, double smoothing_length, double signal_speed, double acceleration);
+
+// The number density n_i = sum_j W_ij over the candidates inside the support, i itself
+// included (once, with W(0), whether or not it is among the candidates).  1 / n_i is the
+// particle volume that the current positions imply, whatever the masses.
+double number_density(const CubicSplineKernel& kernel, const double* x, int i, const int* candidates, int n_candidates);
 
 // sqrt(D : D), the size of a strain-rate tensor (what fix dsph reports as its maximum).
 inline double strain_rate_norm(const Eigen::Matrix3d& D)

@@ -134,8 +134,8 @@ void FixDSPH::setup_pre_force(int /*vflag*/)
 }
 
 /* ----------------------------------------------------------------------
-   Velocity Verlet for x and v (velocity estimate vest as in fix sph); density (continuity),
-   energy and deviatoric stress advance over the full step with the rates of the last force
+   Velocity Verlet for x and v (velocity estimate vest as in fix sph); density (with
+   density continuity; summation replaces it in pre_force), energy and deviatoric stress advance over the full step with the rates of the last force
    evaluation.  Those rates depend only on the saved state, so a restart recomputes them
    exactly.
 ------------------------------------------------------------------------- */
@@ -155,7 +155,6 @@ void FixDSPH::initial_integrate(int /*vflag*/)
   const int *mask = atom->mask;
   const double dt = update->dt;
   const double dtf = 0.5 * dt * force->ftm2v;
-  const bool continuity = !pair->density_by_summation();
 
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
@@ -173,7 +172,7 @@ void FixDSPH::initial_integrate(int /*vflag*/)
       s[STRESS + 4] = deviatoric(0, 2);
       s[STRESS + 5] = deviatoric(1, 2);
     }
-    if (continuity) rho[i] += dt * drho[i];
+    rho[i] += dt * drho[i];    // drho = 0 with density summation
     esph[i] += dt * desph[i];
     if (!(rho[i] > 0.0) || !std::isfinite(rho[i]) || !std::isfinite(esph[i]))
       error->one(FLERR,

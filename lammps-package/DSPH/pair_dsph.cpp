@@ -369,24 +369,39 @@ void PairDSPH::sum_density()
   grow_work_arrays();
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  for (int i = 0; i < nall; ++i) point_volume(i);
-
+  const int *type = atom->type;
   const dsph::CubicSplineKernel kernel(domain->dimension, smoothing_length());
-  const dsph::ParticleView view{atom->x[0], volume, material, atom->rho};
+
+  // Volumes from the current positions, V = 1 / sum_k W (all materials).  With last step's
+  // m / rho instead, the normalised sums below would ignore compression altogether, and a
+  // continuity density filtered by them every step drifts (measured in the shock tube).
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     candidates.resize(jnum);
     for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
-    summed_density[i] = dsph::approximate(kernel, interface_method, view, i, candidates.data(),
-                                          jnum, -1, jump_threshold)
-                            .f;
+    volume[i] = 1.0 / dsph::number_density(kernel, atom->x[0], i, candidates.data(), jnum);
   }
-  // Replaced only after every sum is done: the sums read the old densities.
+  comm_stage = CommStage::VOLUME;
+  comm->forward_comm(this, 1);
+  comm_stage = CommStage::STATE;
+  for (int i = 0; i < nall; ++i) {
+    material[i] = type_material[type[i]];
+    summed_density[i] = atom->mass[type[i]] / volume[i];
+  }
+
+  // The density operator applied to f = m / V with those volumes.
+  const dsph::ParticleView view{atom->x[0], volume, material, summed_density};
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    atom->rho[i] = summed_density[i];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    candidates.resize(jnum);
+    for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+    atom->rho[i] = dsph::approximate(kernel, interface_method, view, i, candidates.data(), jnum, -1,
+                                     jump_threshold)
+                       .f;
   }
 }
 
@@ -512,6 +527,10 @@ void PairDSPH::compute(int eflag, int vflag)
 int PairDSPH::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   int m = 0;
+  if (comm_stage == CommStage::VOLUME) {
+    for (int k = 0; k < n; ++k) buf[m++] = volume[list_[k]];
+    return m;
+  }
   for (int k = 0; k < n; ++k) {
     const int j = list_[k];
     buf[m++] = atom->rho[j];
@@ -526,6 +545,10 @@ int PairDSPH::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/
 void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_stage == CommStage::VOLUME) {
+    for (int i = first; i < first + n; ++i) volume[i] = buf[m++];
+    return;
+  }
   for (int i = first; i < first + n; ++i) {
     atom->rho[i] = buf[m++];
     for (int a = 0; a < 3; ++a) atom->vest[i][a] = buf[m++];

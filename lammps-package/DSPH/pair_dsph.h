@@ -42,7 +42,6 @@ class PairDSPH : public Pair {
 
   // Density by summation, for fix dsph's pre_force (no-op with density continuity).
   void sum_density();
-  bool density_by_summation() const { return summation; }
   const dsph::Material &material_of_type(int itype) const
   {
     return materials[type_material[itype]];
@@ -62,6 +61,10 @@ class PairDSPH : public Pair {
   std::vector<int> type_material;           // atom type -> index into materials
 
   FixDSPH *fix;
+  // What a forward communication carries: the state ghosts need for the forces (rho, vest,
+  // deviatoric stress) or, inside sum_density(), the volumes.
+  enum class CommStage { STATE, VOLUME };
+  CommStage comm_stage;
   int nmax;
   int *material;                // per atom (local + ghost): material index
   double *volume;               // m / rho

@@ -85,13 +85,14 @@ inline std::string impact_geometry()
          "group shot type 2\nvelocity shot set 0.0 -1.0 0.0 units box\n";
 }
 
-// The same in 3D: a 10 x 10 x 3 plate and a 4 x 4 x 3 projectile moving in -z.
+// The same in 3D: a 10 x 10 x 3 plate and a 4 x 4 x 3 projectile two spacings above it,
+// moving in -z.
 inline std::string impact_geometry_3d()
 {
   return impact_header(3) +
          "lattice sc 1.0\nregion box block 0 10 0 10 0 9 units box\ncreate_box 2 box\n"
          "region plate block 0 9.5 0 9.5 0 2.5 units box\ncreate_atoms 1 region plate\n"
-         "region shot block 3 6.5 3 6.5 4.6 7.9 units box\ncreate_atoms 2 region shot\n"
+         "region shot block 3 6.5 3 6.5 3.6 6.9 units box\ncreate_atoms 2 region shot\n"
          "mass 1 8.0\nmass 2 11.0\nset type 1 sph/rho 8.0\nset type 2 sph/rho 11.0\n"
          "group shot type 2\nvelocity shot set 0.0 0.0 -1.0 units box\n";
 }

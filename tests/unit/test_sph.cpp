@@ -160,3 +160,31 @@ TEST(StableTimeStep, TheSmallerOfTheAcousticAndTheForceLimit)
 }
 
 }  // namespace
+
+namespace {
+
+TEST(NumberDensity, SumsTheKernelOverTheSupportWithTheParticleItselfOnce)
+{
+  const CubicSplineKernel kernel(2, 1.3);
+  const auto points = dsph_test::jittered_lattice(2, 9, 1.0, 0.2, 3u);
+  dsph::ParticleSet set = dsph_test::make_set(
+      points, 1.0, [](const Position&) { return 1; }, [](const Position&, int) { return 0.0; });
+  const std::vector<int> all = dsph_test::all_indices(set);
+  const int i = 40;  // the centre of the 9 x 9 lattice
+  double expected = 0.0;
+  for (int j = 0; j < set.size(); ++j) {
+    const double r = std::hypot(set.x[3 * i] - set.x[3 * j], set.x[3 * i + 1] - set.x[3 * j + 1]);
+    expected += kernel.value(r);  // includes j == i with W(0); W = 0 beyond the support
+  }
+  EXPECT_NEAR(dsph::number_density(kernel, set.x.data(), i, all.data(), set.size()), expected, 1e-14);
+  // Without i among the candidates, i still counts once.
+  std::vector<int> others;
+  for (int j : all)
+    if (j != i) others.push_back(j);
+  EXPECT_NEAR(dsph::number_density(kernel, set.x.data(), i, others.data(), static_cast<int>(others.size())), expected,
+              1e-14);
+  // A lattice of spacing 1 (jittered by 0.2) has a number density near 1.
+  EXPECT_NEAR(expected, 1.0, 0.1);
+}
+
+}  // namespace

@@ -59,10 +59,10 @@ double spacing_of(double volume, int dim)
 
 PairDSPH::PairDSPH(LAMMPS *lmp) :
     Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph),
-    jump_threshold(dsph::kDefaultJumpThreshold), summation(false), viscosity_alpha(0.0),
-    viscosity_beta(0.0), artificial_stress_epsilon(0.0), xsph_epsilon(0.0), fix(nullptr), nmax(0),
-    material(nullptr), volume(nullptr), pressure(nullptr), sound_speed(nullptr),
-    stress_over_rho2(nullptr), artificial(nullptr), summed_density(nullptr)
+    jump_threshold(dsph::kDefaultJumpThreshold), summation(false), stress_product(false),
+    viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0), xsph_epsilon(0.0),
+    fix(nullptr), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
+    sound_speed(nullptr), stress_over_rho(nullptr), artificial(nullptr), summed_density(nullptr)
 {
   restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
   one_coeff = 1;
@@ -84,7 +84,7 @@ PairDSPH::~PairDSPH()
   memory->destroy(volume);
   memory->destroy(pressure);
   memory->destroy(sound_speed);
-  memory->destroy(stress_over_rho2);
+  memory->destroy(stress_over_rho);
   memory->destroy(artificial);
   memory->destroy(summed_density);
 }
@@ -103,6 +103,7 @@ void PairDSPH::settings(int narg, char **arg)
 
   interface_method = dsph::Method::dsph;
   summation = false;
+  stress_product = false;
   viscosity_alpha = viscosity_beta = 0.0;
   artificial_stress_epsilon = xsph_epsilon = 0.0;
 
@@ -137,6 +138,17 @@ void PairDSPH::settings(int narg, char **arg)
                    arg[iarg + 1]);
       have_threshold = true;
       iarg += 2;
+    } else if (keyword == "stress_form") {
+      need(1);
+      const std::string value = arg[iarg + 1];
+      if (value == "squared")
+        stress_product = false;
+      else if (value == "product")
+        stress_product = true;
+      else
+        error->all(FLERR, iarg + 1,
+                   "Unknown pair style dsph stress_form {} (allowed: squared, product)", value);
+      iarg += 2;
     } else if (keyword == "density") {
       need(1);
       const std::string value = arg[iarg + 1];
@@ -167,7 +179,7 @@ void PairDSPH::settings(int narg, char **arg)
     } else {
       error->all(FLERR, iarg,
                  "Unknown pair style dsph keyword {} (allowed: interface, jump_threshold, density, "
-                 "viscosity, artificial_stress, xsph)",
+                 "stress_form, viscosity, artificial_stress, xsph)",
                  keyword);
     }
   }
@@ -304,14 +316,14 @@ void PairDSPH::grow_work_arrays()
   memory->destroy(volume);
   memory->destroy(pressure);
   memory->destroy(sound_speed);
-  memory->destroy(stress_over_rho2);
+  memory->destroy(stress_over_rho);
   memory->destroy(artificial);
   memory->destroy(summed_density);
   memory->create(material, nmax, "dsph:material");
   memory->create(volume, nmax, "dsph:volume");
   memory->create(pressure, nmax, "dsph:pressure");
   memory->create(sound_speed, nmax, "dsph:sound_speed");
-  memory->create(stress_over_rho2, nmax, 6, "dsph:stress_over_rho2");
+  memory->create(stress_over_rho, nmax, 6, "dsph:stress_over_rho");
   memory->create(artificial, nmax, 6, "dsph:artificial");
   memory->create(summed_density, nmax, "dsph:summed_density");
 }
@@ -353,9 +365,10 @@ void PairDSPH::point_state(int i)
     error->one(FLERR, "Pair style dsph: atom {} (material {}) at step {}: {}", atom->tag[i],
                mat.name, update->ntimestep, e.what());
   }
-  const Eigen::Matrix3d sigma_over_rho2 =
-      dsph::cauchy_stress(pressure[i], from_voigt(fix->state[i] + FixDSPH::STRESS)) / (rho * rho);
-  to_voigt(sigma_over_rho2, stress_over_rho2[i]);
+  const Eigen::Matrix3d sigma_over_rho =
+      dsph::cauchy_stress(pressure[i], from_voigt(fix->state[i] + FixDSPH::STRESS)) / rho;
+  to_voigt(sigma_over_rho, stress_over_rho[i]);
+  const Eigen::Matrix3d sigma_over_rho2 = sigma_over_rho / rho;
   if (artificial_stress_epsilon > 0.0)
     to_voigt(dsph::artificial_stress(sigma_over_rho2, artificial_stress_epsilon, domain->dimension),
              artificial[i]);
@@ -476,7 +489,7 @@ void PairDSPH::compute(int eflag, int vflag)
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const double mi = mass[type[i]];
-    const Eigen::Matrix3d Si = from_voigt(stress_over_rho2[i]);
+    const Eigen::Matrix3d Si = from_voigt(stress_over_rho[i]);
     const Eigen::Matrix3d Ri =
         artificial_stress_epsilon > 0.0 ? from_voigt(artificial[i]) : Eigen::Matrix3d::Zero();
     double *xsph = fix->state[i] + FixDSPH::XSPH;
@@ -494,7 +507,10 @@ void PairDSPH::compute(int eflag, int vflag)
       const Eigen::Vector3d vij(vest[i][0] - vest[j][0], vest[i][1] - vest[j][1],
                                 vest[i][2] - vest[j][2]);
 
-      Eigen::Matrix3d pair_tensor = Si + from_voigt(stress_over_rho2[j]);
+      // squared: sigma_i/rho_i^2 + sigma_j/rho_j^2; product: (sigma_i + sigma_j)/(rho_i rho_j).
+      const Eigen::Matrix3d Sj = from_voigt(stress_over_rho[j]);
+      Eigen::Matrix3d pair_tensor = stress_product ? Eigen::Matrix3d(Si / rho[j] + Sj / rho[i])
+                                                   : Eigen::Matrix3d(Si / rho[i] + Sj / rho[j]);
       if (artificial_stress_epsilon > 0.0) {
         // f = W(r) / W(mean spacing), the spacing from the particle volumes.
         const double spacing = 0.5 * (spacing_of(volume[i], dim) + spacing_of(volume[j], dim));

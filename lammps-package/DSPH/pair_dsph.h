@@ -53,6 +53,7 @@ class PairDSPH : public Pair {
   dsph::Method interface_method;
   double jump_threshold;    // interface adaptive only
   bool summation;
+  bool stress_product;    // stress_form product: (sigma_i + sigma_j) / (rho_i rho_j)
   double viscosity_alpha, viscosity_beta;
   double artificial_stress_epsilon;
   double xsph_epsilon;
@@ -66,13 +67,13 @@ class PairDSPH : public Pair {
   enum class CommStage { STATE, VOLUME };
   CommStage comm_stage;
   int nmax;
-  int *material;                // per atom (local + ghost): material index
-  double *volume;               // m / rho
-  double *pressure;             // from the EOS
-  double *sound_speed;          // from the EOS
-  double **stress_over_rho2;    // sigma / rho^2, 6 symmetric components
-  double **artificial;          // artificial stress R, 6 symmetric components
-  double *summed_density;       // sum_density() result before it replaces rho
+  int *material;               // per atom (local + ghost): material index
+  double *volume;              // m / rho
+  double *pressure;            // from the EOS
+  double *sound_speed;         // from the EOS
+  double **stress_over_rho;    // sigma / rho, 6 symmetric components
+  double **artificial;         // artificial stress R, 6 symmetric components
+  double *summed_density;      // sum_density() result before it replaces rho
   std::vector<int> candidates;
 
   void grow_work_arrays();

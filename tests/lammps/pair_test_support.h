@@ -27,6 +27,16 @@ material light
   eos tait
   sound_speed 10.0
   strength none
+material gas_heavy
+  density 2.0
+  eos ideal_gas
+  gamma 1.4
+  strength none
+material gas_light
+  density 1.0
+  eos ideal_gas
+  gamma 1.4
+  strength none
 material hard
   density 8.0
   eos mie_gruneisen

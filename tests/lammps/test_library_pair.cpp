@@ -508,6 +508,55 @@ TEST(PairDsphErrors, DensityBecomingNonPositiveStopsNamingAtomAndStep)
 
 namespace {
 
+// Two gases in pressure equilibrium across a 2:1 density jump (p = 0.4 rho e = 0.8 on both
+// sides), periodic lattice: the product form gives zero force on every particle (the
+// lattice sum of V_j grad W vanishes), the squared form pushes the interface rows.
+double worst_force_at_pressure_equilibrium(const std::string& form)
+{
+  LammpsSession lmp;
+  EXPECT_EQ(lmp.command("units lj\natom_style sph\natom_modify map array\ndimension 2\nboundary p p p\n"
+                        "lattice sq 1.0\nregion box block 0 20 0 20 -0.5 0.5\ncreate_box 2 box\n"
+                        "create_atoms 1 box\nregion upper block INF INF 10 INF INF INF\nset region upper type 2\n"
+                        "mass 1 2.0\nmass 2 1.0\nset type 1 sph/rho 2.0\nset type 2 sph/rho 1.0\n"
+                        "set type 1 sph/e 2.0\nset type 2 sph/e 2.0\n"
+                        "pair_style dsph 2.6 stress_form " +
+                        form + "\npair_coeff * * " + materials_file() +
+                        " gas_heavy gas_light\nfix int all dsph\nfix 2d all enforce2d\nrun 0\n"),
+            "");
+  void* h = lmp.handle();
+  const int nlocal = static_cast<int>(lammps_extract_setting(h, "nlocal"));
+  auto** f = static_cast<double**>(lammps_extract_atom(h, "f"));
+  double worst = 0.0;
+  for (int i = 0; i < nlocal; ++i) worst = std::max(worst, std::hypot(f[i][0], f[i][1]));
+  return worst;
+}
+
+TEST(PairDsphStressForm, ProductFormKeepsPressureEquilibriumAcrossADensityJump)
+{
+  const double product = worst_force_at_pressure_equilibrium("product");
+  const double squared = worst_force_at_pressure_equilibrium("squared");
+  std::printf("measured: largest force at pressure equilibrium: product %.3g, squared %.3g\n", product, squared);
+  EXPECT_LT(product, 1e-12);
+  EXPECT_GT(squared, 0.05);
+}
+
+TEST(PairDsphStressForm, ProductFormConservesMomentum)
+{
+  const std::string materials = materials_file();
+  const std::string options = "interface dsph stress_form product viscosity 1.0 1.0 artificial_stress 0.3";
+  LammpsSession lmp;
+  ASSERT_EQ(lmp.command(dsph_test::impact_script(materials, options) + "run 100\n"), "");
+  double scale = 0.0;
+  const auto p = momentum(records(lmp), &scale);
+  EXPECT_LT(std::fabs(p[0]), 1e-12 * 352.0);
+  EXPECT_LT(std::fabs(p[1] + 352.0), 1e-12 * 352.0);
+}
+
+TEST(PairDsphErrors, UnknownStressForm)
+{
+  expect_error(block_with("pair_style dsph 2.6 stress_form mixed\n"), {"stress_form mixed", "squared, product"});
+}
+
 // The virial tallied per pair equals sum_i x_i . f_i (free boundaries, pair forces only).
 TEST(PairDsphVirial, PressureTensorEqualsTheSumOfPositionTimesForce)
 {

@@ -47,6 +47,27 @@ double number_density(const CubicSplineKernel& kernel, const double* x, int i, c
   return sum;
 }
 
+double own_material_volume(const CubicSplineKernel& kernel, const ParticleView& particles, int i, const int* candidates,
+                           int n_candidates)
+{
+  const double cutsq = kernel.support() * kernel.support();
+  const double w0 = kernel.value(0.0);
+  double own_count = w0, own_volume = w0 * particles.volume[i], all_volume = own_volume;
+  for (int n = 0; n < n_candidates; ++n) {
+    const int j = candidates[n];
+    if (j == i) continue;
+    const double rsq = distance_squared(particles.x + 3 * i, particles.x + 3 * j, kernel.dim());
+    if (rsq >= cutsq) continue;
+    const double w = kernel.value(std::sqrt(rsq));
+    all_volume += w * particles.volume[j];
+    if (particles.material[j] == particles.material[i]) {
+      own_count += w;
+      own_volume += w * particles.volume[j];
+    }
+  }
+  return own_volume / all_volume / own_count;
+}
+
 double stable_time_step(double cfl, double smoothing_length, double signal_speed, double acceleration)
 {
   double dt = std::numeric_limits<double>::infinity();

@@ -15,6 +15,7 @@
 #include <Eigen/Dense>
 
 #include "dsph_kernel.h"
+#include "dsph_operators.h"
 
 namespace dsph {
 
@@ -47,6 +48,16 @@ double stable_time_step(double cfl, double smoothing_length, double signal_speed
 // included (once, with W(0), whether or not it is among the candidates).  1 / n_i is the
 // particle volume that the current positions imply, whatever the masses.
 double number_density(const CubicSplineKernel& kernel, const double* x, int i, const int* candidates, int n_candidates);
+
+// One fixed-point step for the volume of an interface particle i from its own material
+// only: V_i = phi_i / n_i^S, with n_i^S = sum_{S_i} W_ij (the own-material number density,
+// truncated at the interface) and phi_i = sum_{S_i} W_ij V_j / sum_{N_i} W_ij V_j (the
+// fraction of the kernel the own material fills, i's own term included).  With exact
+// volumes it returns V_i / sum_{N_i} W_ij V_j, i.e. V_i up to the kernel sum's quadrature
+// error (2 % at a 2.5:1 spacing jump in the unit test), where 1 / n_i over all materials is
+// off by 20 % and more.  particles.f is not used.
+double own_material_volume(const CubicSplineKernel& kernel, const ParticleView& particles, int i, const int* candidates,
+                           int n_candidates);
 
 // sqrt(D : D), the size of a strain-rate tensor (what fix dsph reports as its maximum).
 inline double strain_rate_norm(const Eigen::Matrix3d& D)

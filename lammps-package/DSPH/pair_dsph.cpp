@@ -29,6 +29,9 @@ using namespace LAMMPS_NS;
 
 namespace {
 
+// Fixed-point steps of the own-material volume at interface atoms (density summation).
+constexpr int INTERFACE_VOLUME_STEPS = 3;
+
 // The 6 symmetric components xx yy zz xy xz yz (the order of the per-atom columns).
 Eigen::Matrix3d from_voigt(const double *c)
 {
@@ -396,13 +399,31 @@ void PairDSPH::sum_density()
     for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
     volume[i] = 1.0 / dsph::number_density(kernel, atom->x[0], i, candidates.data(), jnum);
   }
-  comm_stage = CommStage::VOLUME;
-  comm->forward_comm(this, 1);
-  comm_stage = CommStage::STATE;
-  for (int i = 0; i < nall; ++i) {
-    material[i] = type_material[type[i]];
-    summed_density[i] = atom->mass[type[i]] / volume[i];
+  forward_volumes();
+  for (int i = 0; i < nall; ++i) material[i] = type_material[type[i]];
+
+  // Where the spacing jumps at an interface, 1 / sum W is biased by the other material's
+  // particles; a few fixed-point steps from the own material alone remove that bias.
+  if (interface_method == dsph::Method::dsph || interface_method == dsph::Method::adaptive) {
+    const dsph::ParticleView geometry{atom->x[0], volume, material, nullptr};
+    for (int step = 0; step < INTERFACE_VOLUME_STEPS; ++step) {
+      for (int ii = 0; ii < list->inum; ++ii) {
+        const int i = list->ilist[ii];
+        const int *jlist = list->firstneigh[i];
+        const int jnum = list->numneigh[i];
+        candidates.resize(jnum);
+        for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+        summed_density[i] =
+            dsph::is_interface(kernel, geometry, i, candidates.data(), jnum)
+                ? dsph::own_material_volume(kernel, geometry, i, candidates.data(), jnum)
+                : volume[i];
+      }
+      for (int ii = 0; ii < list->inum; ++ii)
+        volume[list->ilist[ii]] = summed_density[list->ilist[ii]];
+      forward_volumes();
+    }
   }
+  for (int i = 0; i < nall; ++i) summed_density[i] = atom->mass[type[i]] / volume[i];
 
   // The density operator applied to f = m / V with those volumes.
   const dsph::ParticleView view{atom->x[0], volume, material, summed_density};
@@ -416,6 +437,15 @@ void PairDSPH::sum_density()
                                      jump_threshold)
                        .f;
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDSPH::forward_volumes()
+{
+  comm_stage = CommStage::VOLUME;
+  comm->forward_comm(this, 1);
+  comm_stage = CommStage::STATE;
 }
 
 /* ---------------------------------------------------------------------- */

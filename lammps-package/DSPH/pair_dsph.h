@@ -77,6 +77,7 @@ class PairDSPH : public Pair {
   std::vector<int> candidates;
 
   void grow_work_arrays();
+  void forward_volumes();
   void point_volume(int i);
   void point_state(int i);
   void read_materials(const std::string &file, const std::vector<std::string> &names);

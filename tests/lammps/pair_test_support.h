@@ -59,13 +59,16 @@ material soft
 }
 
 // 2D block of 20 x 20 particles (spacing 1, jittered by `jitter` when > 0), type 1 below
-// y = 9.5 and type 2 above, masses per unit thickness m = rho0 dx^2.  Boundaries f f p.
-inline std::string two_layer_block(double jitter, double rho_1, double rho_2)
+// y = 9.5 and type 2 above, masses per unit thickness m = rho0 dx^2.  Boundaries f f p, or
+// p f p (a periodic lattice in x) with periodic_x.
+inline std::string two_layer_block(double jitter, double rho_1, double rho_2, bool periodic_x = false)
 {
   std::ostringstream s;
   s.precision(17);
-  s << "units lj\natom_style sph\natom_modify map array\ndimension 2\nboundary f f p\n"
-    << "lattice sq 1.0\nregion box block -3 23 -3 23 -0.5 0.5 units box\ncreate_box 2 box\n"
+  s << "units lj\natom_style sph\natom_modify map array\ndimension 2\n"
+    << (periodic_x ? "boundary p f p\nlattice sq 1.0\nregion box block 0 20 -3 23 -0.5 0.5 units box\n"
+                   : "boundary f f p\nlattice sq 1.0\nregion box block -3 23 -3 23 -0.5 0.5 units box\n")
+    << "create_box 2 box\n"
     << "region block block 0 19.5 0 19.5 -0.5 0.5 units box\ncreate_atoms 1 region block\n"
     << "region upper block INF INF 9.5 INF INF INF units box\nset region upper type 2\n";
   if (jitter > 0.0) s << "displace_atoms all random " << jitter << " " << jitter << " 0 4711 units box\n";

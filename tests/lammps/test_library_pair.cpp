@@ -155,7 +155,7 @@ double interface_density_error(const std::vector<AtomRecord>& atoms)
 TEST(PairDsphDensity, SummationWithDsphIsExactAtTheInterfaceOfFluidsAtRest)
 {
   LammpsSession lmp;
-  ASSERT_EQ(lmp.command(dsph_test::two_layer_block(0.0, 2.0, 1.0) +
+  ASSERT_EQ(lmp.command(dsph_test::two_layer_block(0.0, 2.0, 1.0, true) +
                         "pair_style dsph 2.6 interface dsph density summation\npair_coeff * * " + materials_file() +
                         " heavy light\nfix int all dsph\nfix 2d all enforce2d\ntimestep 0.01\nrun 1\n"),
             "");
@@ -172,10 +172,8 @@ TEST(PairDsphDensity, SummationWithDsphIsExactAtTheInterfaceOfFluidsAtRest)
   int interfaces = 0;
   double worst = 0.0;
   for (const auto& r : atoms) {
-    const double x = r.values[kX], y = r.values[kX + 1];
-    // Two supports from the free edges: the volumes of the neighbours must be bulk ones.
-    if (r.values[kFix + kInterface] != 1.0 || x < 6.0 || x > 13.0) continue;
-    ASSERT_LT(std::fabs(y - 9.5), 2.6);
+    if (r.values[kFix + kInterface] != 1.0) continue;
+    ASSERT_LT(std::fabs(r.values[kX + 1] - 9.5), 2.6);
     ++interfaces;
     worst = std::max(worst, std::fabs(r.values[kRho] - bulk[r.type]) / bulk[r.type]);
   }
@@ -183,7 +181,7 @@ TEST(PairDsphDensity, SummationWithDsphIsExactAtTheInterfaceOfFluidsAtRest)
       "measured: dsph summation, worst interface density error %.3g over %d interface particles; bulk %.15g "
       "and %.15g\n",
       worst, interfaces, bulk[1], bulk[2]);
-  EXPECT_GT(interfaces, 25);
+  EXPECT_EQ(interfaces, 80);  // two rows on each side, 20 columns (periodic in x)
   EXPECT_LT(worst, 1e-12);
   EXPECT_NEAR(bulk[1] / bulk[2], 2.0, 1e-12);
   EXPECT_NEAR(bulk[1], 2.0, 2e-2);  // m n with n close to 1 / dx^2

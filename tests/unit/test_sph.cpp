@@ -188,3 +188,34 @@ TEST(NumberDensity, SumsTheKernelOverTheSupportWithTheParticleItselfOnce)
 }
 
 }  // namespace
+
+namespace {
+
+// At an interface where the spacing jumps (1D: 1.0 on the left, 0.4 on the right), the exact
+// volumes are a fixed point of own_material_volume to 2 %, while 1 / n over all materials is
+// off by more than 20 %.
+TEST(OwnMaterialVolume, ExactVolumesAreAFixedPointWhereTheSpacingJumps)
+{
+  const CubicSplineKernel kernel(1, 1.3);
+  dsph::ParticleSet set;
+  for (int k = 0; k < 12; ++k) set.add(set.size() + 1, -k * 1.0, 0.0, 0.0, 1.0, 1, 0.0);       // x <= 0
+  for (int k = 0; k < 30; ++k) set.add(set.size() + 1, 0.7 + k * 0.4, 0.0, 0.0, 0.4, 2, 0.0);  // x >= 0.7
+  const std::vector<int> all = dsph_test::all_indices(set);
+  const dsph::ParticleView view = set.view();
+  int checked = 0;
+  double worst_all_materials = 0.0;
+  for (int i = 0; i < set.size(); ++i) {
+    const double x = set.x[3 * i];
+    if (x < -6.0 || x > 8.0) continue;  // away from the chain's ends
+    if (!dsph::is_interface(kernel, view, i, all.data(), set.size())) continue;
+    ++checked;
+    EXPECT_NEAR(dsph::own_material_volume(kernel, view, i, all.data(), set.size()), set.volume[i], 0.02 * set.volume[i])
+        << "x = " << x;
+    const double naive = 1.0 / dsph::number_density(kernel, set.x.data(), i, all.data(), set.size());
+    worst_all_materials = std::max(worst_all_materials, std::fabs(naive - set.volume[i]) / set.volume[i]);
+  }
+  EXPECT_GT(checked, 3);
+  EXPECT_GT(worst_all_materials, 0.2);  // the bias the fixed point removes
+}
+
+}  // namespace

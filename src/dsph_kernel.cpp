@@ -23,26 +23,4 @@ CubicSplineKernel::CubicSplineKernel(int dim, double h) : dim_(dim), h_(h), inv_
     norm_ = 1.0 / (kPi * h * h * h);
 }
 
-double CubicSplineKernel::value(double r) const
-{
-  const double q = r * inv_h_;
-  if (q < 1.0) return norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-  if (q < 2.0) {
-    const double t = 2.0 - q;
-    return norm_ * 0.25 * t * t * t;
-  }
-  return 0.0;
-}
-
-double CubicSplineKernel::derivative(double r) const
-{
-  const double q = r * inv_h_;
-  if (q < 1.0) return norm_ * inv_h_ * (-3.0 * q + 2.25 * q * q);
-  if (q < 2.0) {
-    const double t = 2.0 - q;
-    return -norm_ * inv_h_ * 0.75 * t * t;
-  }
-  return 0.0;
-}
-
 }  // namespace dsph

@@ -14,10 +14,28 @@ class CubicSplineKernel {
   double h() const { return h_; }
   double support() const { return 2.0 * h_; }
 
-  // W(r); zero for r >= 2h.
-  double value(double r) const;
+  // W(r); zero for r >= 2h.  Inline: it is called for every particle pair.
+  double value(double r) const
+  {
+    const double q = r * inv_h_;
+    if (q < 1.0) return norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return norm_ * 0.25 * t * t * t;
+    }
+    return 0.0;
+  }
   // dW/dr; zero for r >= 2h and at r = 0.
-  double derivative(double r) const;
+  double derivative(double r) const
+  {
+    const double q = r * inv_h_;
+    if (q < 1.0) return norm_ * inv_h_ * (-3.0 * q + 2.25 * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -norm_ * inv_h_ * 0.75 * t * t;
+    }
+    return 0.0;
+  }
 
  private:
   int dim_;

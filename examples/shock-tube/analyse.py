@@ -3,12 +3,16 @@
 Markdown) and a plot of density against x.
 
 Usage: analyse.py OUTDIR EXACT RUN [RUN ...]
-  RUN = label:dump   the first RUN is the stock one (the reference of the target)
+  RUN = label:dump[:matched]   the first RUN is the stock one (the reference of the target);
+                               matched names the label of another RUN (a stock run at the same
+                               effective viscosity) that this run is also compared with
 
 The last frame of each dump (step 400, t = 20) is compared particle by particle with the exact
 solution (exact_solution.dat, columns x rho v p), interpolated linearly at the particle's x.
 Regions: the contact [5, 18] and the shock [25, 38], both ends included.  Target (issue 3):
 contact mean error at most half the stock one, shock mean error not above the stock one.
+Also written: shock-tube-contact-columns.md, the mean density of the two particle columns on
+each side of the contact (last dense-gas, first light-gas columns) against the exact value.
 """
 import csv
 import sys
@@ -46,20 +50,35 @@ def errors(x, rho, exact):
 def main(outdir, exact_path, runs):
     exact = np.loadtxt(exact_path)
     results = []
+    matched_of = {}
+    types = {}
     for spec in runs:
-        label, dump = spec.split(":", 1)
+        label, dump, *matched = spec.split(":")
         step, d = last_frame(dump)
         results.append((label, step, d["x"], d["c_rhoatom"], errors(d["x"], d["c_rhoatom"], exact)))
+        types[label] = d["type"]
+        if matched:
+            matched_of[label] = matched[0]
+    by_label = {r[0]: r for r in results}
+    for label, ref in matched_of.items():
+        if ref not in by_label:
+            sys.exit(f"analyse.py: run '{label}' names matched run '{ref}', which is not among the runs")
 
     stock = results[0][4]
     header = ["run", "step", "contact_n", "contact_mean", "contact_max", "shock_n", "shock_mean",
-              "shock_max", "contact_vs_stock", "shock_vs_stock", "meets_target"]
+              "shock_max", "contact_vs_stock", "shock_vs_stock", "meets_target", "contact_vs_matched",
+              "shock_vs_matched"]
     rows = []
     for label, step, _, _, e in results:
         c_ratio = e["contact"][1] / stock["contact"][1]
         s_ratio = e["shock"][1] / stock["shock"][1]
         meets = "-" if label == results[0][0] else ("yes" if c_ratio <= 0.5 and s_ratio <= 1.0 else "no")
-        rows.append([label, step, *e["contact"], *e["shock"], c_ratio, s_ratio, meets])
+        if label in matched_of:
+            m = by_label[matched_of[label]][4]
+            matched = [f"{e['contact'][1] / m['contact'][1]:.2f}", f"{e['shock'][1] / m['shock'][1]:.2f}"]
+        else:
+            matched = ["-", "-"]
+        rows.append([label, step, *e["contact"], *e["shock"], c_ratio, s_ratio, meets, *matched])
     with open(f"{outdir}/shock-tube-errors.csv", "w", newline="") as handle:
         writer = csv.writer(handle)
         writer.writerow(header)
@@ -67,10 +86,32 @@ def main(outdir, exact_path, runs):
     md = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for r in rows:
         md.append("| " + " | ".join([r[0], str(r[1]), str(r[2]), f"{r[3]:.4f}", f"{r[4]:.4f}", str(r[5]),
-                                      f"{r[6]:.4f}", f"{r[7]:.4f}", f"{r[8]:.2f}", f"{r[9]:.2f}", r[10]]) + " |")
+                                      f"{r[6]:.4f}", f"{r[7]:.4f}", f"{r[8]:.2f}", f"{r[9]:.2f}", r[10], r[11], r[12]]) + " |")
     with open(f"{outdir}/shock-tube-errors.md", "w") as handle:
         handle.write("\n".join(md) + "\n")
     print("\n".join(md))
+    if matched_of:
+        print("contact_vs_matched / shock_vs_matched: the run against the stock run it names as matched "
+              "(same effective viscosity); the target columns compare with the first run.")
+
+    # The particle columns next to the contact: a column is the particles of one type whose x
+    # lie within 0.05 of each other (the 8 lattice rows move together in this quasi-1D problem).
+    cols = ["| run | dense x-2 | dense x-1 (last) | light x+1 (first) | light x+2 |", "|---|---|---|---|---|"]
+    for label, _, x, rho, _ in results:
+        cells = []
+        for kind, pick in ((1, slice(-2, None)), (2, slice(0, 2))):
+            mine = types[label] == kind
+            order = np.argsort(x[mine])
+            xs, rs = x[mine][order], rho[mine][order]
+            breaks = np.flatnonzero(np.diff(xs) > 0.05) + 1
+            groups = [(g.mean(), r.mean()) for g, r in zip(np.split(xs, breaks), np.split(rs, breaks))]
+            near = [g for g in groups if 0.0 <= g[0] <= 25.0]
+            for gx, gr in near[pick]:
+                ex = np.interp(gx, exact[:, 0], exact[:, 1])
+                cells.append(f"x {gx:.2f}: {gr:.3f} vs {ex:.3f} ({100 * (gr - ex) / ex:+.0f} %)")
+        cols.append("| " + " | ".join([label, *cells]) + " |")
+    with open(f"{outdir}/shock-tube-contact-columns.md", "w") as handle:
+        handle.write("\n".join(cols) + "\n")
 
     # One row of panels per run: the whole wave pattern and a zoom on the contact.
     n = len(results)
@@ -85,7 +126,8 @@ def main(outdir, exact_path, runs):
             ax.axvline(x_contact, color="0.5", ls="--", lw=0.8)
             ax.plot(exact[:, 0], exact[:, 1], "k-", lw=1, label="exact")
             if k > 0:
-                ax.plot(results[0][2], results[0][3], ".", ms=2, color="0.65", label=results[0][0])
+                ref = by_label[matched_of.get(label, results[0][0])]
+                ax.plot(ref[2], ref[3], ".", ms=2, color="0.65", label=ref[0])
             ax.plot(x, rho, ".", ms=3, color="C0" if k == 0 else "C3", label=label)
             ax.set_xlim(xlo, xhi)
             ax.set_ylim(0.15, 1.1)
@@ -97,7 +139,9 @@ def main(outdir, exact_path, runs):
     axes[-1, 0].set_xlabel("x [lj]  (shaded: contact [5,18] and shock [25,38] regions; "
                            "dashed: exact contact)")
     axes[-1, 1].set_xlabel("x [lj] (zoom on the contact)")
-    fig.suptitle("shock tube: density at t = 20 (step 400)", fontsize=10)
+    # The title sits in the top 0.35 inch that tight_layout leaves free, whatever the figure height.
+    fig.suptitle("shock tube: density at t = 20 (step 400)", fontsize=10, y=1 - 0.12 / fig.get_figheight(),
+                 va="top")
     fig.tight_layout(rect=(0, 0, 1, 1 - 0.35 / fig.get_figheight()))
     fig.savefig(f"{outdir}/shock-tube-density.png", dpi=90)
     plt.close(fig)

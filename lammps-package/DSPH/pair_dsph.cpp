@@ -63,8 +63,8 @@ double spacing_of(double volume, int dim)
 PairDSPH::PairDSPH(LAMMPS *lmp) :
     Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph),
     jump_threshold(dsph::kDefaultJumpThreshold), summation(false), stress_product(false),
-    viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0), xsph_epsilon(0.0),
-    fix(nullptr), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
+    pressure_only(false), viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0),
+    xsph_epsilon(0.0), fix(nullptr), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
     sound_speed(nullptr), stress_over_rho(nullptr), artificial(nullptr), summed_density(nullptr)
 {
   restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
@@ -299,6 +299,12 @@ void PairDSPH::init_style()
                fixes.size());
   fix = dynamic_cast<FixDSPH *>(fixes[0]);
 
+  // Fluids without viscosity carry no deviatoric stress (fix dsph never sets one for
+  // them): their pair forces take the scalar path.
+  pressure_only = artificial_stress_epsilon == 0.0;
+  for (const auto &m : materials)
+    if (m.has_strength() || m.strength.viscosity > 0.0) pressure_only = false;
+
   neighbor->add_request(this, NeighConst::REQ_FULL);
 }
 
@@ -383,13 +389,47 @@ void PairDSPH::sum_density()
 {
   if (!summation) return;
   grow_work_arrays();
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
+  const int nall = atom->nlocal + atom->nghost;
   const int *type = atom->type;
   const dsph::CubicSplineKernel kernel(domain->dimension, smoothing_length());
 
+  if (interface_method == dsph::Method::isph) {
+    // sum_j (m_j / V_j) W_ij V_j = sum_j m_j W_ij whatever the volumes: V = 1, f = m.
+    for (int i = 0; i < nall; ++i) {
+      material[i] = type_material[type[i]];
+      volume[i] = 1.0;
+      summed_density[i] = atom->mass[type[i]];
+    }
+  } else {
+    compute_summation_volumes(kernel);
+    for (int i = 0; i < nall; ++i) summed_density[i] = atom->mass[type[i]] / volume[i];
+  }
+
+  // The density operator applied to f = m / V with those volumes.
+  const dsph::ParticleView view{atom->x[0], volume, material, summed_density};
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    candidates.resize(jnum);
+    for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+    atom->rho[i] = dsph::approximate(kernel, interface_method, view, i, candidates.data(), jnum, -1,
+                                     jump_threshold)
+                       .f;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   The volumes of density summation for the normalised operators (cspm, dsph, adaptive), in
+   volume[] of local and ghost atoms; material[] filled too.
+------------------------------------------------------------------------- */
+
+void PairDSPH::compute_summation_volumes(const dsph::CubicSplineKernel &kernel)
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const int *type = atom->type;
   // Volumes from the current positions, V = 1 / sum_k W (all materials).  With last step's
-  // m / rho instead, the normalised sums below would ignore compression altogether, and a
+  // m / rho instead, the normalised sums would ignore compression altogether, and a
   // continuity density filtered by them every step drifts (measured in the shock tube).
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
@@ -404,38 +444,23 @@ void PairDSPH::sum_density()
 
   // Where the spacing jumps at an interface, 1 / sum W is biased by the other material's
   // particles; a few fixed-point steps from the own material alone remove that bias.
-  if (interface_method == dsph::Method::dsph || interface_method == dsph::Method::adaptive) {
-    const dsph::ParticleView geometry{atom->x[0], volume, material, nullptr};
-    for (int step = 0; step < INTERFACE_VOLUME_STEPS; ++step) {
-      for (int ii = 0; ii < list->inum; ++ii) {
-        const int i = list->ilist[ii];
-        const int *jlist = list->firstneigh[i];
-        const int jnum = list->numneigh[i];
-        candidates.resize(jnum);
-        for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
-        summed_density[i] =
-            dsph::is_interface(kernel, geometry, i, candidates.data(), jnum)
-                ? dsph::own_material_volume(kernel, geometry, i, candidates.data(), jnum)
-                : volume[i];
-      }
-      for (int ii = 0; ii < list->inum; ++ii)
-        volume[list->ilist[ii]] = summed_density[list->ilist[ii]];
-      forward_volumes();
+  if (interface_method != dsph::Method::dsph && interface_method != dsph::Method::adaptive) return;
+  const dsph::ParticleView geometry{atom->x[0], volume, material, nullptr};
+  for (int step = 0; step < INTERFACE_VOLUME_STEPS; ++step) {
+    for (int ii = 0; ii < list->inum; ++ii) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      const int jnum = list->numneigh[i];
+      candidates.resize(jnum);
+      for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+      summed_density[i] =
+          dsph::is_interface(kernel, geometry, i, candidates.data(), jnum)
+              ? dsph::own_material_volume(kernel, geometry, i, candidates.data(), jnum)
+              : volume[i];
     }
-  }
-  for (int i = 0; i < nall; ++i) summed_density[i] = atom->mass[type[i]] / volume[i];
-
-  // The density operator applied to f = m / V with those volumes.
-  const dsph::ParticleView view{atom->x[0], volume, material, summed_density};
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    candidates.resize(jnum);
-    for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
-    atom->rho[i] = dsph::approximate(kernel, interface_method, view, i, candidates.data(), jnum, -1,
-                                     jump_threshold)
-                       .f;
+    for (int ii = 0; ii < list->inum; ++ii)
+      volume[list->ilist[ii]] = summed_density[list->ilist[ii]];
+    forward_volumes();
   }
 }
 
@@ -519,7 +544,8 @@ void PairDSPH::compute(int eflag, int vflag)
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const double mi = mass[type[i]];
-    const Eigen::Matrix3d Si = from_voigt(stress_over_rho[i]);
+    const Eigen::Matrix3d Si =
+        pressure_only ? Eigen::Matrix3d::Zero() : from_voigt(stress_over_rho[i]);
     const Eigen::Matrix3d Ri =
         artificial_stress_epsilon > 0.0 ? from_voigt(artificial[i]) : Eigen::Matrix3d::Zero();
     double *xsph = fix->state[i] + FixDSPH::XSPH;
@@ -537,22 +563,31 @@ void PairDSPH::compute(int eflag, int vflag)
       const Eigen::Vector3d vij(vest[i][0] - vest[j][0], vest[i][1] - vest[j][1],
                                 vest[i][2] - vest[j][2]);
 
-      // squared: sigma_i/rho_i^2 + sigma_j/rho_j^2; product: (sigma_i + sigma_j)/(rho_i rho_j).
-      const Eigen::Matrix3d Sj = from_voigt(stress_over_rho[j]);
-      Eigen::Matrix3d pair_tensor = stress_product ? Eigen::Matrix3d(Si / rho[j] + Sj / rho[i])
-                                                   : Eigen::Matrix3d(Si / rho[i] + Sj / rho[j]);
-      if (artificial_stress_epsilon > 0.0) {
-        // f = W(r) / W(mean spacing), the spacing from the particle volumes.
-        const double spacing = 0.5 * (spacing_of(volume[i], dim) + spacing_of(volume[j], dim));
-        const double ratio = kernel.value(r) / kernel.value(spacing);
-        pair_tensor += (Ri + from_voigt(artificial[j])) * (ratio * ratio * ratio * ratio);
-      }
       const double viscosity = dsph::monaghan_viscosity(
           viscosity_alpha, viscosity_beta, cutoff, vij.dot(xij), rsq,
           0.5 * (sound_speed[i] + sound_speed[j]), 0.5 * (rho[i] + rho[j]));
-      pair_tensor.diagonal().array() -= viscosity;
-
-      const Eigen::Vector3d force = (mi * mj) * (pair_tensor * grad_w);
+      Eigen::Vector3d force;
+      if (pressure_only) {
+        // sigma = -p I on both sides: the pair tensor is a multiple of I (the same numbers
+        // as the tensor path below, without the 3x3 work).
+        const double si = stress_over_rho[i][0], sj = stress_over_rho[j][0];
+        const double diagonal =
+            (stress_product ? si / rho[j] + sj / rho[i] : si / rho[i] + sj / rho[j]) - viscosity;
+        force = (mi * mj) * (diagonal * grad_w);
+      } else {
+        // squared: sigma_i/rho_i^2 + sigma_j/rho_j^2; product: (sigma_i + sigma_j)/(rho_i rho_j).
+        const Eigen::Matrix3d Sj = from_voigt(stress_over_rho[j]);
+        Eigen::Matrix3d pair_tensor = stress_product ? Eigen::Matrix3d(Si / rho[j] + Sj / rho[i])
+                                                     : Eigen::Matrix3d(Si / rho[i] + Sj / rho[j]);
+        if (artificial_stress_epsilon > 0.0) {
+          // f = W(r) / W(mean spacing), the spacing from the particle volumes.
+          const double spacing = 0.5 * (spacing_of(volume[i], dim) + spacing_of(volume[j], dim));
+          const double ratio = kernel.value(r) / kernel.value(spacing);
+          pair_tensor += (Ri + from_voigt(artificial[j])) * (ratio * ratio * ratio * ratio);
+        }
+        pair_tensor.diagonal().array() -= viscosity;
+        force = (mi * mj) * (pair_tensor * grad_w);
+      }
       f[i][0] += force(0);
       f[i][1] += force(1);
       f[i][2] += force(2);

@@ -53,7 +53,9 @@ class PairDSPH : public Pair {
   dsph::Method interface_method;
   double jump_threshold;    // interface adaptive only
   bool summation;
-  bool stress_product;    // stress_form product: (sigma_i + sigma_j) / (rho_i rho_j)
+  bool stress_product;
+  bool
+      pressure_only;    // no deviatoric or artificial stress anywhere (set in init_style)    // stress_form product: (sigma_i + sigma_j) / (rho_i rho_j)
   double viscosity_alpha, viscosity_beta;
   double artificial_stress_epsilon;
   double xsph_epsilon;
@@ -78,6 +80,7 @@ class PairDSPH : public Pair {
 
   void grow_work_arrays();
   void forward_volumes();
+  void compute_summation_volumes(const dsph::CubicSplineKernel &kernel);
   void point_volume(int i);
   void point_state(int i);
   void read_materials(const std::string &file, const std::vector<std::string> &names);

@@ -446,20 +446,25 @@ void PairDSPH::compute_summation_volumes(const dsph::CubicSplineKernel &kernel)
   // particles; a few fixed-point steps from the own material alone remove that bias.
   if (interface_method != dsph::Method::dsph && interface_method != dsph::Method::adaptive) return;
   const dsph::ParticleView geometry{atom->x[0], volume, material, nullptr};
+  interface_atoms.clear();
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    candidates.resize(jnum);
+    for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+    if (dsph::is_interface(kernel, geometry, i, candidates.data(), jnum))
+      interface_atoms.push_back(i);
+  }
   for (int step = 0; step < INTERFACE_VOLUME_STEPS; ++step) {
-    for (int ii = 0; ii < list->inum; ++ii) {
-      const int i = list->ilist[ii];
+    for (const int i : interface_atoms) {
       const int *jlist = list->firstneigh[i];
       const int jnum = list->numneigh[i];
       candidates.resize(jnum);
       for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
-      summed_density[i] =
-          dsph::is_interface(kernel, geometry, i, candidates.data(), jnum)
-              ? dsph::own_material_volume(kernel, geometry, i, candidates.data(), jnum)
-              : volume[i];
+      summed_density[i] = dsph::own_material_volume(kernel, geometry, i, candidates.data(), jnum);
     }
-    for (int ii = 0; ii < list->inum; ++ii)
-      volume[list->ilist[ii]] = summed_density[list->ilist[ii]];
+    for (const int i : interface_atoms) volume[i] = summed_density[i];
     forward_volumes();
   }
 }

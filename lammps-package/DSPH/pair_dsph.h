@@ -77,6 +77,7 @@ class PairDSPH : public Pair {
   double **artificial;         // artificial stress R, 6 symmetric components
   double *summed_density;      // sum_density() result before it replaces rho
   std::vector<int> candidates;
+  std::vector<int> interface_atoms;    // local, for the summation volumes
 
   void grow_work_arrays();
   void forward_volumes();

@@ -142,14 +142,35 @@ struct SetSums {
 // Reciprocal condition number below which a correction matrix counts as degenerate.
 constexpr double kMinReciprocalCondition = 1e-8;
 
+// sigma_min / sigma_max of a d x d matrix; 0 for a zero or non-finite matrix.
+template <int D>
+double reciprocal_condition(const Eigen::Matrix<double, D, D>& moment)
+{
+  const Eigen::JacobiSVD<Eigen::Matrix<double, D, D>> svd(moment);
+  const auto& sigma = svd.singularValues();
+  if (!(sigma(0) > 0.0) || !std::isfinite(sigma(0))) return 0.0;
+  return sigma(D - 1) / sigma(0);
+}
+
+// 2 x 2 in closed form (the operators' hot path in 2D): sigma_max^2 is the larger root of
+// s^2 - |M|_F^2 s + det^2 = 0 and sigma_min sigma_max = |det|, so the ratio is
+// |det| / sigma_max^2 with no cancellation, whatever the conditioning.
+template <>
+double reciprocal_condition<2>(const Eigen::Matrix2d& moment)
+{
+  const double frobenius2 = moment.squaredNorm();
+  const double det = std::fabs(moment.determinant());
+  if (!(frobenius2 > 0.0) || !std::isfinite(frobenius2)) return 0.0;
+  const double discriminant = std::fmax(0.0, frobenius2 * frobenius2 - 4.0 * det * det);
+  const double sigma_max2 = 0.5 * (frobenius2 + std::sqrt(discriminant));
+  return det / sigma_max2;
+}
+
 template <int D>
 bool is_solvable(const Eigen::Matrix<double, D, D>& moment, int count)
 {
   if (count < D + 1) return false;
-  const Eigen::JacobiSVD<Eigen::Matrix<double, D, D>> svd(moment);
-  const auto& sigma = svd.singularValues();
-  if (!(sigma(0) > 0.0) || !std::isfinite(sigma(0))) return false;
-  return sigma(D - 1) / sigma(0) >= kMinReciprocalCondition;
+  return reciprocal_condition<D>(moment) >= kMinReciprocalCondition;
 }
 
 // The result for NF fields: values and gradients (grad(a, c) = d f_c / d x_a).
@@ -365,6 +386,19 @@ VelocityGradient approximate_velocity_gradient_in(const CubicSplineKernel& kerne
 }
 
 }  // namespace
+
+double reciprocal_condition(const double* m, int dim)
+{
+  switch (dim) {
+    case 1: return std::isfinite(m[0]) && m[0] != 0.0 ? 1.0 : 0.0;
+    case 2:
+      return reciprocal_condition<2>(
+          Eigen::Matrix2d(Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(m)));
+    default:
+      return reciprocal_condition<3>(
+          Eigen::Matrix3d(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m)));
+  }
+}
 
 Approximation approximate(const CubicSplineKernel& kernel, Method method, const ParticleView& particles, int i,
                           const int* candidates, int n_candidates, int key, double jump_threshold)

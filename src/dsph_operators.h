@@ -80,6 +80,11 @@ VelocityGradient approximate_velocity_gradient(const CubicSplineKernel& kernel, 
                                                const int* candidates, int n_candidates, int key = -1,
                                                double jump_threshold = kDefaultJumpThreshold);
 
+// sigma_min / sigma_max of the d x d matrix at m (row-major), the degeneracy measure of
+// docs/method.md that the operators compare with 1e-8 (closed form for d = 2, Jacobi SVD
+// otherwise); 0 for a zero or non-finite matrix.
+double reciprocal_condition(const double* m, int dim);
+
 // True when a particle of another material than i lies among the candidates inside the
 // support (method.md's interface test, the one approximate() applies).
 bool is_interface(const CubicSplineKernel& kernel, const ParticleView& particles, int i, const int* candidates,

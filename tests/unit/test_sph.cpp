@@ -219,3 +219,37 @@ TEST(OwnMaterialVolume, ExactVolumesAreAFixedPointWhereTheSpacingJumps)
 }
 
 }  // namespace
+
+namespace {
+
+// The closed-form 2 x 2 reciprocal condition number agrees with a Jacobi SVD to 1e-6 down
+// to ratios of 1e-10 (below that the determinant's rounding dominates both), and the two
+// always fall on the same side of the operators' 1e-8 threshold.
+TEST(ReciprocalCondition, ClosedForm2x2AgreesWithJacobiSvd)
+{
+  std::mt19937 rng(17u);
+  std::uniform_real_distribution<double> entry(-1.0, 1.0);
+  double worst = 0.0;
+  for (int n = 0; n < 2000; ++n) {
+    Eigen::Matrix2d m;
+    m << entry(rng), entry(rng), entry(rng), entry(rng);
+    // Every fourth matrix nearly rank one: the second row a multiple of the first plus eps.
+    if (n % 4 == 0) {
+      const double eps = std::pow(10.0, -1.0 - (n % 13));
+      m.row(1) = 0.7 * m.row(0) + eps * Eigen::RowVector2d(entry(rng), entry(rng));
+    }
+    const Eigen::JacobiSVD<Eigen::Matrix2d> svd(m);
+    const double expected = svd.singularValues()(1) / svd.singularValues()(0);
+    Eigen::Matrix<double, 2, 2, Eigen::RowMajor> row_major = m;
+    const double got = dsph::reciprocal_condition(row_major.data(), 2);
+    if (expected >= 1e-10) worst = std::max(worst, std::fabs(got - expected) / expected);
+    EXPECT_EQ(got >= 1e-8, expected >= 1e-8) << got << " " << expected;
+  }
+  EXPECT_LT(worst, 1e-6);
+  const double zero[4] = {0.0, 0.0, 0.0, 0.0};
+  EXPECT_EQ(dsph::reciprocal_condition(zero, 2), 0.0);
+  const double singular[4] = {1.0, 2.0, 2.0, 4.0};
+  EXPECT_EQ(dsph::reciprocal_condition(singular, 2), 0.0);
+}
+
+}  // namespace

@@ -428,24 +428,14 @@ void PairDSPH::compute_summation_volumes(const dsph::CubicSplineKernel &kernel)
 {
   const int nall = atom->nlocal + atom->nghost;
   const int *type = atom->type;
+  for (int i = 0; i < nall; ++i) material[i] = type_material[type[i]];
+  const bool refine =
+      interface_method == dsph::Method::dsph || interface_method == dsph::Method::adaptive;
+
   // Volumes from the current positions, V = 1 / sum_k W (all materials).  With last step's
   // m / rho instead, the normalised sums would ignore compression altogether, and a
   // continuity density filtered by them every step drifts (measured in the shock tube).
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    candidates.resize(jnum);
-    for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
-    volume[i] = 1.0 / dsph::number_density(kernel, atom->x[0], i, candidates.data(), jnum);
-  }
-  forward_volumes();
-  for (int i = 0; i < nall; ++i) material[i] = type_material[type[i]];
-
-  // Where the spacing jumps at an interface, 1 / sum W is biased by the other material's
-  // particles; a few fixed-point steps from the own material alone remove that bias.
-  if (interface_method != dsph::Method::dsph && interface_method != dsph::Method::adaptive) return;
-  const dsph::ParticleView geometry{atom->x[0], volume, material, nullptr};
+  // The same pass finds the interface atoms.
   interface_atoms.clear();
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
@@ -453,9 +443,17 @@ void PairDSPH::compute_summation_volumes(const dsph::CubicSplineKernel &kernel)
     const int jnum = list->numneigh[i];
     candidates.resize(jnum);
     for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
-    if (dsph::is_interface(kernel, geometry, i, candidates.data(), jnum))
-      interface_atoms.push_back(i);
+    bool interface = false;
+    volume[i] = 1.0 / dsph::number_density(kernel, atom->x[0], i, candidates.data(), jnum, material,
+                                           refine ? &interface : nullptr);
+    if (interface) interface_atoms.push_back(i);
   }
+  forward_volumes();
+  if (!refine) return;
+
+  // Where the spacing jumps at an interface, 1 / sum W is biased by the other material's
+  // particles; a few fixed-point steps from the own material alone remove that bias.
+  const dsph::ParticleView geometry{atom->x[0], volume, material, nullptr};
   for (int step = 0; step < INTERFACE_VOLUME_STEPS; ++step) {
     for (const int i : interface_atoms) {
       const int *jlist = list->firstneigh[i];

@@ -185,6 +185,15 @@ TEST(NumberDensity, SumsTheKernelOverTheSupportWithTheParticleItselfOnce)
               1e-14);
   // A lattice of spacing 1 (jittered by 0.2) has a number density near 1.
   EXPECT_NEAR(expected, 1.0, 0.1);
+
+  // The interface flag of the same pass is is_interface's answer.
+  bool interface = true;
+  dsph::number_density(kernel, set.x.data(), i, all.data(), set.size(), set.material.data(), &interface);
+  EXPECT_FALSE(interface);
+  set.material[i + 1] = 2;  // a neighbour of another material
+  dsph::number_density(kernel, set.x.data(), i, all.data(), set.size(), set.material.data(), &interface);
+  EXPECT_TRUE(interface);
+  EXPECT_EQ(interface, dsph::is_interface(kernel, set.view(), i, all.data(), set.size()));
 }
 
 }  // namespace

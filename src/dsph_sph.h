@@ -19,6 +19,39 @@
 
 namespace dsph {
 
+// Symmetric tensors as the 6 components xx yy zz xy xz yz (the order of fix dsph's per-atom
+// columns), and the spin as its 3 components xy xz yz (W = -W^T).
+inline Eigen::Matrix3d symmetric_from_voigt(const double* c)
+{
+  Eigen::Matrix3d m;
+  m << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
+  return m;
+}
+
+inline void symmetric_to_voigt(const Eigen::Matrix3d& m, double* c)
+{
+  c[0] = m(0, 0);
+  c[1] = m(1, 1);
+  c[2] = m(2, 2);
+  c[3] = m(0, 1);
+  c[4] = m(0, 2);
+  c[5] = m(1, 2);
+}
+
+inline Eigen::Matrix3d skew_from_components(const double* w)
+{
+  Eigen::Matrix3d m;
+  m << 0.0, w[0], w[1], -w[0], 0.0, w[2], -w[1], -w[2], 0.0;
+  return m;
+}
+
+inline void skew_to_components(const Eigen::Matrix3d& m, double* w)
+{
+  w[0] = m(0, 1);
+  w[1] = m(0, 2);
+  w[2] = m(1, 2);
+}
+
 // Cauchy stress sigma = -p I + s (s deviatoric; tension positive).
 inline Eigen::Matrix3d cauchy_stress(double pressure, const Eigen::Matrix3d& deviatoric)
 {

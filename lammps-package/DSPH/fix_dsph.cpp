@@ -22,24 +22,6 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-namespace {
-
-Eigen::Matrix3d symmetric_from(const double *c)
-{
-  Eigen::Matrix3d m;
-  m << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
-  return m;
-}
-
-Eigen::Matrix3d skew_from(const double *w)
-{
-  Eigen::Matrix3d m;
-  m << 0.0, w[0], w[1], -w[0], 0.0, w[2], -w[1], -w[2], 0.0;
-  return m;
-}
-
-}    // namespace
-
 /* ----------------------------------------------------------------------
    fix ID group dsph [cfl C]
 ------------------------------------------------------------------------- */
@@ -161,16 +143,12 @@ void FixDSPH::initial_integrate(int /*vflag*/)
     double *s = state[i];
     const dsph::Material &material = pair->material_of_type(type[i]);
     if (material.has_strength() || material.strength.viscosity > 0.0) {
-      Eigen::Matrix3d deviatoric = symmetric_from(s + STRESS);
+      Eigen::Matrix3d deviatoric = dsph::symmetric_from_voigt(s + STRESS);
       const double temperature = dsph::temperature_from_energy(material, esph[i] / mass[type[i]]);
-      dsph::update_deviatoric_stress(material, deviatoric, symmetric_from(s + STRAIN_RATE),
-                                     skew_from(s + SPIN), dt, s[PLASTIC_STRAIN], temperature);
-      s[STRESS + 0] = deviatoric(0, 0);
-      s[STRESS + 1] = deviatoric(1, 1);
-      s[STRESS + 2] = deviatoric(2, 2);
-      s[STRESS + 3] = deviatoric(0, 1);
-      s[STRESS + 4] = deviatoric(0, 2);
-      s[STRESS + 5] = deviatoric(1, 2);
+      dsph::update_deviatoric_stress(
+          material, deviatoric, dsph::symmetric_from_voigt(s + STRAIN_RATE),
+          dsph::skew_from_components(s + SPIN), dt, s[PLASTIC_STRAIN], temperature);
+      dsph::symmetric_to_voigt(deviatoric, s + STRESS);
     }
     rho[i] += dt * drho[i];    // drho = 0 with density summation
     esph[i] += dt * desph[i];

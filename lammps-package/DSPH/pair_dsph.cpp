@@ -32,24 +32,6 @@ namespace {
 // Fixed-point steps of the own-material volume at interface atoms (density summation).
 constexpr int INTERFACE_VOLUME_STEPS = 3;
 
-// The 6 symmetric components xx yy zz xy xz yz (the order of the per-atom columns).
-Eigen::Matrix3d from_voigt(const double *c)
-{
-  Eigen::Matrix3d m;
-  m << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
-  return m;
-}
-
-void to_voigt(const Eigen::Matrix3d &m, double *c)
-{
-  c[0] = m(0, 0);
-  c[1] = m(1, 1);
-  c[2] = m(2, 2);
-  c[3] = m(0, 1);
-  c[4] = m(0, 2);
-  c[5] = m(1, 2);
-}
-
 // The particle spacing a volume stands for, V^(1/d) (sqrt and cbrt are cheaper than pow).
 double spacing_of(double volume, int dim)
 {
@@ -123,6 +105,14 @@ void PairDSPH::settings(int narg, char **arg)
       error->all(FLERR, index, "Pair style dsph {} must be >= 0, got {}", what, arg[index]);
     return value;
   };
+  // A keyword with two allowed values: true for the second.
+  auto second_of = [&](int index, const char *first, const char *second) {
+    const std::string value = arg[index];
+    if (value != first && value != second)
+      error->all(FLERR, index, "Unknown pair style dsph {} {} (allowed: {}, {})", arg[index - 1],
+                 value, first, second);
+    return value == second;
+  };
   while (iarg < narg) {
     const std::string keyword = arg[iarg];
     if (keyword == "interface") {
@@ -143,25 +133,11 @@ void PairDSPH::settings(int narg, char **arg)
       iarg += 2;
     } else if (keyword == "stress_form") {
       need(1);
-      const std::string value = arg[iarg + 1];
-      if (value == "squared")
-        stress_product = false;
-      else if (value == "product")
-        stress_product = true;
-      else
-        error->all(FLERR, iarg + 1,
-                   "Unknown pair style dsph stress_form {} (allowed: squared, product)", value);
+      stress_product = second_of(iarg + 1, "squared", "product");
       iarg += 2;
     } else if (keyword == "density") {
       need(1);
-      const std::string value = arg[iarg + 1];
-      if (value == "continuity")
-        summation = false;
-      else if (value == "summation")
-        summation = true;
-      else
-        error->all(FLERR, iarg + 1,
-                   "Unknown pair style dsph density {} (allowed: continuity, summation)", value);
+      summation = second_of(iarg + 1, "continuity", "summation");
       iarg += 2;
     } else if (keyword == "viscosity") {
       need(2);
@@ -375,12 +351,15 @@ void PairDSPH::point_state(int i)
                mat.name, update->ntimestep, e.what());
   }
   const Eigen::Matrix3d sigma_over_rho =
-      dsph::cauchy_stress(pressure[i], from_voigt(fix->state[i] + FixDSPH::STRESS)) / rho;
-  to_voigt(sigma_over_rho, stress_over_rho[i]);
+      dsph::cauchy_stress(pressure[i],
+                          dsph::symmetric_from_voigt(fix->state[i] + FixDSPH::STRESS)) /
+      rho;
+  dsph::symmetric_to_voigt(sigma_over_rho, stress_over_rho[i]);
   const Eigen::Matrix3d sigma_over_rho2 = sigma_over_rho / rho;
   if (artificial_stress_epsilon > 0.0)
-    to_voigt(dsph::artificial_stress(sigma_over_rho2, artificial_stress_epsilon, domain->dimension),
-             artificial[i]);
+    dsph::symmetric_to_voigt(
+        dsph::artificial_stress(sigma_over_rho2, artificial_stress_epsilon, domain->dimension),
+        artificial[i]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -409,10 +388,7 @@ void PairDSPH::sum_density()
   const dsph::ParticleView view{atom->x[0], volume, material, summed_density};
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    candidates.resize(jnum);
-    for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+    const int jnum = gather_candidates(i);
     atom->rho[i] = dsph::approximate(kernel, interface_method, view, i, candidates.data(), jnum, -1,
                                      jump_threshold)
                        .f;
@@ -439,10 +415,7 @@ void PairDSPH::compute_summation_volumes(const dsph::CubicSplineKernel &kernel)
   interface_atoms.clear();
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    candidates.resize(jnum);
-    for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+    const int jnum = gather_candidates(i);
     bool interface = false;
     volume[i] = 1.0 / dsph::number_density(kernel, atom->x[0], i, candidates.data(), jnum, material,
                                            refine ? &interface : nullptr);
@@ -456,15 +429,25 @@ void PairDSPH::compute_summation_volumes(const dsph::CubicSplineKernel &kernel)
   const dsph::ParticleView geometry{atom->x[0], volume, material, nullptr};
   for (int step = 0; step < INTERFACE_VOLUME_STEPS; ++step) {
     for (const int i : interface_atoms) {
-      const int *jlist = list->firstneigh[i];
-      const int jnum = list->numneigh[i];
-      candidates.resize(jnum);
-      for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+      const int jnum = gather_candidates(i);
       summed_density[i] = dsph::own_material_volume(kernel, geometry, i, candidates.data(), jnum);
     }
     for (const int i : interface_atoms) volume[i] = summed_density[i];
     forward_volumes();
   }
+}
+
+/* ----------------------------------------------------------------------
+   The neighbours of local atom i in candidates (the core's index list); returns their count.
+------------------------------------------------------------------------- */
+
+int PairDSPH::gather_candidates(int i)
+{
+  const int *jlist = list->firstneigh[i];
+  const int jnum = list->numneigh[i];
+  candidates.resize(jnum);
+  for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+  return jnum;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -511,10 +494,7 @@ void PairDSPH::compute(int eflag, int vflag)
   // Velocity gradient by the interface operator: strain rate, spin and density rate.
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    candidates.resize(jnum);
-    for (int n = 0; n < jnum; ++n) candidates[n] = jlist[n] & NEIGHMASK;
+    const int jnum = gather_candidates(i);
     const dsph::VelocityGradient gradient = dsph::approximate_velocity_gradient(
         kernel, interface_method, view, vest[0], i, candidates.data(), jnum, -1, jump_threshold);
     Eigen::Matrix3d L;
@@ -522,10 +502,8 @@ void PairDSPH::compute(int eflag, int vflag)
       for (int b = 0; b < 3; ++b) L(a, b) = gradient.L[a][b];
     const Eigen::Matrix3d D = 0.5 * (L + L.transpose());
     double *state = fix->state[i];
-    to_voigt(D, state + FixDSPH::STRAIN_RATE);
-    state[FixDSPH::SPIN + 0] = 0.5 * (L(0, 1) - L(1, 0));
-    state[FixDSPH::SPIN + 1] = 0.5 * (L(0, 2) - L(2, 0));
-    state[FixDSPH::SPIN + 2] = 0.5 * (L(1, 2) - L(2, 1));
+    dsph::symmetric_to_voigt(D, state + FixDSPH::STRAIN_RATE);
+    dsph::skew_to_components(0.5 * (L - L.transpose()), state + FixDSPH::SPIN);
     state[FixDSPH::INTERFACE] = gradient.interface ? 1.0 : 0.0;
     state[FixDSPH::FALLBACK] = gradient.fallback ? 1.0 : 0.0;
     drho[i] = summation ? 0.0 : -rho[i] * L.trace();
@@ -548,9 +526,10 @@ void PairDSPH::compute(int eflag, int vflag)
     const int i = list->ilist[ii];
     const double mi = mass[type[i]];
     const Eigen::Matrix3d Si =
-        pressure_only ? Eigen::Matrix3d::Zero() : from_voigt(stress_over_rho[i]);
-    const Eigen::Matrix3d Ri =
-        artificial_stress_epsilon > 0.0 ? from_voigt(artificial[i]) : Eigen::Matrix3d::Zero();
+        pressure_only ? Eigen::Matrix3d::Zero() : dsph::symmetric_from_voigt(stress_over_rho[i]);
+    const Eigen::Matrix3d Ri = artificial_stress_epsilon > 0.0
+                                   ? dsph::symmetric_from_voigt(artificial[i])
+                                   : Eigen::Matrix3d::Zero();
     double *xsph = fix->state[i] + FixDSPH::XSPH;
     xsph[0] = xsph[1] = xsph[2] = 0.0;
     const int *jlist = list->firstneigh[i];
@@ -579,14 +558,15 @@ void PairDSPH::compute(int eflag, int vflag)
         force = (mi * mj) * (diagonal * grad_w);
       } else {
         // squared: sigma_i/rho_i^2 + sigma_j/rho_j^2; product: (sigma_i + sigma_j)/(rho_i rho_j).
-        const Eigen::Matrix3d Sj = from_voigt(stress_over_rho[j]);
+        const Eigen::Matrix3d Sj = dsph::symmetric_from_voigt(stress_over_rho[j]);
         Eigen::Matrix3d pair_tensor = stress_product ? Eigen::Matrix3d(Si / rho[j] + Sj / rho[i])
                                                      : Eigen::Matrix3d(Si / rho[i] + Sj / rho[j]);
         if (artificial_stress_epsilon > 0.0) {
           // f = W(r) / W(mean spacing), the spacing from the particle volumes.
           const double spacing = 0.5 * (spacing_of(volume[i], dim) + spacing_of(volume[j], dim));
           const double ratio = kernel.value(r) / kernel.value(spacing);
-          pair_tensor += (Ri + from_voigt(artificial[j])) * (ratio * ratio * ratio * ratio);
+          pair_tensor +=
+              (Ri + dsph::symmetric_from_voigt(artificial[j])) * (ratio * ratio * ratio * ratio);
         }
         pair_tensor.diagonal().array() -= viscosity;
         force = (mi * mj) * (pair_tensor * grad_w);

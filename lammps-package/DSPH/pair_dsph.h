@@ -81,6 +81,7 @@ class PairDSPH : public Pair {
 
   void grow_work_arrays();
   void forward_volumes();
+  int gather_candidates(int i);
   void compute_summation_volumes(const dsph::CubicSplineKernel &kernel);
   void point_volume(int i);
   void point_state(int i);

@@ -1,7 +1,6 @@
 // dsph-approx driven as a user drives it: the real binary, run through the shell, its
 // stdout, stderr, exit status and output file checked against the library's answer.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "approx_tool_run.h"
 #include "dsph_kernel.h"
 #include "dsph_operators.h"
 #include "dsph_particle_set.h"
@@ -40,29 +40,8 @@ fs::path fresh_work_dir()
   return dsph_test::fresh_work_dir("approx");
 }
 
-struct ToolRun {
-  int status = -1;  // exit status, -1 when the tool did not exit normally
-  std::string out;
-  std::string err;
-};
-
-// Runs dsph-approx with `args`, capturing stdout and stderr in files under `dir`.
-ToolRun run_tool(const std::vector<std::string>& args, const fs::path& dir)
-{
-  const fs::path out_path = dir / "stdout.txt";
-  const fs::path err_path = dir / "stderr.txt";
-  std::string command = shell_quote(DSPH_APPROX_EXE);
-  for (const std::string& arg : args) command += " " + shell_quote(arg);
-  command += " >" + shell_quote(out_path.string()) + " 2>" + shell_quote(err_path.string());
-  const int raw = std::system(command.c_str());
-  ToolRun run;
-  run.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  run.out = read_text(out_path);
-  run.err = read_text(err_path);
-  fs::remove(out_path);
-  fs::remove(err_path);
-  return run;
-}
+using dsph_test::run_approx_tool;
+using dsph_test::ToolRun;
 
 std::string last_line(const std::string& text)
 {
@@ -189,7 +168,7 @@ TEST_P(ApproxCliMatchesLibrary, OnAGeneratedSet)
   ASSERT_GT(summary.interface, 0);
   ASSERT_LT(summary.interface, particles.size());
 
-  const ToolRun run = run_tool(good_arguments(dir / "in.csv", dir / "out.csv", configuration), dir);
+  const ToolRun run = run_approx_tool(good_arguments(dir / "in.csv", dir / "out.csv", configuration), dir);
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.err, "");
   EXPECT_EQ(last_line(run.out), "particles=" + std::to_string(particles.size()) +
@@ -266,8 +245,8 @@ TEST(ApproxCli, KeyPointHasNoEffectOutsideDsph)
   const fs::path dir = fresh_work_dir();
   write_particles(dir / "in.csv", make_particles());
   for (const char* method : {"isph", "cspm"}) {
-    const ToolRun plain = run_tool(good_arguments(dir / "in.csv", dir / "plain.csv", {method, nullptr}), dir);
-    const ToolRun keyed = run_tool(good_arguments(dir / "in.csv", dir / "keyed.csv", {method, "nearest"}), dir);
+    const ToolRun plain = run_approx_tool(good_arguments(dir / "in.csv", dir / "plain.csv", {method, nullptr}), dir);
+    const ToolRun keyed = run_approx_tool(good_arguments(dir / "in.csv", dir / "keyed.csv", {method, "nearest"}), dir);
     ASSERT_EQ(plain.status, 0) << plain.err;
     ASSERT_EQ(keyed.status, 0) << keyed.err;
     EXPECT_EQ(last_line(plain.out), last_line(keyed.out));
@@ -281,9 +260,9 @@ TEST(ApproxCli, AcceptsOptionEqualsValueAndOverwritesAnEarlierOutput)
   const ParticleSet particles = make_particles();
   write_particles(dir / "in.csv", particles);
   write_text(dir / "out.csv", "an older result\n");
-  const ToolRun run = run_tool({"--method=cspm", "--out=" + (dir / "out.csv").string(), "--h=0.13", "--dim=2",
-                                "--particles=" + (dir / "in.csv").string()},
-                               dir);
+  const ToolRun run = run_approx_tool({"--method=cspm", "--out=" + (dir / "out.csv").string(), "--h=0.13", "--dim=2",
+                                       "--particles=" + (dir / "in.csv").string()},
+                                      dir);
   ASSERT_EQ(run.status, 0) << run.err;
   Summary summary;
   const std::vector<Approximation> expected = reference(particles, {"cspm", nullptr}, &summary);
@@ -298,7 +277,7 @@ TEST(ApproxCli, AcceptsOptionEqualsValueAndOverwritesAnEarlierOutput)
 TEST(ApproxCli, HelpPrintsUsageToStdout)
 {
   const fs::path dir = fresh_work_dir();
-  const ToolRun run = run_tool({"--help"}, dir);
+  const ToolRun run = run_approx_tool({"--help"}, dir);
   EXPECT_EQ(run.status, 0);
   EXPECT_EQ(run.err, "");
   EXPECT_EQ(run.out.rfind("usage: dsph-approx", 0), 0u) << run.out;
@@ -349,7 +328,7 @@ TEST_P(ApproxCliFails, WithOneLineStatusTwoAndNoOutput)
   const std::vector<std::string> inputs_only = directory_entries(dir);
 
   // No output yet: none may appear, not even a temporary.
-  const ToolRun first = run_tool(args, dir);
+  const ToolRun first = run_approx_tool(args, dir);
   EXPECT_EQ(first.status, 2);
   EXPECT_EQ(first.err, expected_error);
   EXPECT_EQ(std::count(first.err.begin(), first.err.end(), '\n'), 1) << first.err;
@@ -359,7 +338,7 @@ TEST_P(ApproxCliFails, WithOneLineStatusTwoAndNoOutput)
   // An output from an earlier run: it must survive the failed run untouched.
   const std::string earlier = "id,interface,fallback,f,gx,gy,gz\n1,0,0,0.5,0,0,0\n";
   write_text(dir / "out.csv", earlier);
-  const ToolRun second = run_tool(args, dir);
+  const ToolRun second = run_approx_tool(args, dir);
   EXPECT_EQ(second.status, 2);
   EXPECT_EQ(second.err, expected_error);
   EXPECT_EQ(read_text(dir / "out.csv"), earlier);
@@ -454,7 +433,7 @@ TEST(ApproxCli, OutputOntoADirectoryLeavesNoTemporary)
   fs::create_directory(dir / "out.csv");
   std::vector<std::string> args;
   for (const std::string& arg : with(kAllButOut, {"--out", "@OUT@"})) args.push_back(substitute(arg, dir));
-  const ToolRun run = run_tool(args, dir);
+  const ToolRun run = run_approx_tool(args, dir);
   EXPECT_EQ(run.status, 2);
   EXPECT_EQ(run.err, "dsph approx: " + (dir / "out.csv").string() + ": cannot write file\n");
   EXPECT_EQ(run.out, "");

@@ -96,10 +96,9 @@ def parse_log(path):
     return out
 
 
-def run_case(case, rep, args):
-    name, problem, infile, extra, plugin, _ = case
-    steps = args.column_steps if problem == "column" else args.block_steps
-    log = os.path.join(args.out, f"{name}.rep{rep}.log")
+def lmp_command(case, args, steps, log):
+    """The lmp command line of a case and its environment (the plugin only for our styles)."""
+    _, _, infile, extra, plugin, _ = case
     cmd = [args.lmp, "-in", os.path.join(args.bench, infile), "-log", log, "-screen", "none",
            "-var", "bench", args.bench, "-var", "steps", str(steps),
            "-var", "data", args.data, "-var", "potentials", args.potentials]
@@ -111,6 +110,14 @@ def run_case(case, rep, args):
         env["LAMMPS_PLUGIN_PATH"] = args.plugin_dir
     # One rank: lmp started directly is an MPI singleton.  OMP_NUM_THREADS=1 for both sides.
     env["OMP_NUM_THREADS"] = "1"
+    return cmd, env
+
+
+def run_case(case, rep, args):
+    name, problem = case[0], case[1]
+    steps = args.column_steps if problem == "column" else args.block_steps
+    log = os.path.join(args.out, f"{name}.rep{rep}.log")
+    cmd, env = lmp_command(case, args, steps, log)
     result = subprocess.run(cmd, cwd=args.out, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if result.returncode != 0:
         tail = open(log).read().splitlines()[-5:] if os.path.exists(log) else result.stdout.splitlines()[-5:]

@@ -21,20 +21,11 @@ import bench  # noqa: E402  (the cases and their inputs)
 
 
 def callgrind(case, args):
-    name, problem, infile, extra, plugin, _ = case
+    name = case[0]
     out = os.path.join(args.out, f"callgrind.{name}.out")
+    lmp, env = bench.lmp_command(case, args, args.steps, os.path.join(args.out, f"profile.{name}.log"))
     cmd = ["valgrind", "--tool=callgrind", "--toggle-collect=LAMMPS_NS::Verlet::run(int)",
-           f"--callgrind-out-file={out}", args.lmp, "-in", os.path.join(args.bench, infile),
-           "-log", os.path.join(args.out, f"profile.{name}.log"), "-screen", "none",
-           "-var", "bench", args.bench, "-var", "steps", str(args.steps), "-var", "data", args.data,
-           "-var", "potentials", args.potentials]
-    for key, value in extra.items():
-        cmd += ["-var", key, value]
-    env = dict(os.environ)
-    env.pop("LAMMPS_PLUGIN_PATH", None)
-    if plugin:
-        env["LAMMPS_PLUGIN_PATH"] = args.plugin_dir
-    env["OMP_NUM_THREADS"] = "1"
+           f"--callgrind-out-file={out}"] + lmp
     result = subprocess.run(cmd, cwd=args.out, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if result.returncode != 0:
         sys.exit(f"profile.py: {name} failed under callgrind:\n" + "\n".join(result.stdout.splitlines()[-8:]))

@@ -113,25 +113,11 @@ inline std::vector<Approximation> approximate_all_liu1d_explicit(const ParticleS
                                                                  const CubicSplineKernel& kernel, KeyPoint key_point,
                                                                  Summary* summary = nullptr)
 {
-  const int n = particles.size();
-  const CellList cells(particles.x.data(), n, 1, kernel.support());
   const ParticleView view = particles.view();
-  std::vector<Approximation> out(n);
-  std::vector<int> neighbours;
-  Summary counts;
-  counts.particles = n;
-  for (int i = 0; i < n; ++i) {
-    cells.neighbours(i, neighbours);
-    const int n_neighbours = static_cast<int>(neighbours.size());
-    int key = -1;
-    if (key_point != KeyPoint::self && is_interface(kernel, view, i, neighbours.data(), n_neighbours))
-      key = find_key_point(particles, 1, i, key_point);
-    out[i] = approximate_liu1d_explicit(kernel, view, dfdx.data(), i, neighbours.data(), n_neighbours, key);
-    counts.interface += out[i].interface ? 1 : 0;
-    counts.fallback += out[i].fallback ? 1 : 0;
-  }
-  if (summary) *summary = counts;
-  return out;
+  return apply_to_all(particles, kernel, key_point != KeyPoint::self, key_point, summary,
+                      [&](int i, const int* neighbours, int n_neighbours, int key) {
+                        return approximate_liu1d_explicit(kernel, view, dfdx.data(), i, neighbours, n_neighbours, key);
+                      });
 }
 
 }  // namespace dsph

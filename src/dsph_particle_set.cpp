@@ -30,28 +30,13 @@ int find_key_point(const ParticleSet& particles, int dim, int i, KeyPoint key_po
 std::vector<Approximation> approximate_all(const ParticleSet& particles, const CubicSplineKernel& kernel, Method method,
                                            KeyPoint key_point, Summary* summary, double jump_threshold)
 {
-  const int n = particles.size();
-  const CellList cells(particles.x.data(), n, kernel.dim(), kernel.support());
+  // Only interface particles use a key point; elsewhere DSPH is CSPM.
+  const bool use_key_point = method == Method::dsph && key_point != KeyPoint::self;
   const ParticleView view = particles.view();
-  std::vector<Approximation> results(n);
-  std::vector<int> neighbours;
-  Summary counts;
-  counts.particles = n;
-  for (int i = 0; i < n; ++i) {
-    cells.neighbours(i, neighbours);
-    int key = -1;
-    if (method == Method::dsph && key_point != KeyPoint::self) {
-      // Only interface particles use a key point; elsewhere DSPH is CSPM.
-      if (is_interface(kernel, view, i, neighbours.data(), static_cast<int>(neighbours.size())))
-        key = find_key_point(particles, kernel.dim(), i, key_point);
-    }
-    results[i] = approximate(kernel, method, view, i, neighbours.data(), static_cast<int>(neighbours.size()), key,
-                             jump_threshold);
-    counts.interface += results[i].interface ? 1 : 0;
-    counts.fallback += results[i].fallback ? 1 : 0;
-  }
-  if (summary) *summary = counts;
-  return results;
+  return apply_to_all(particles, kernel, use_key_point, key_point, summary,
+                      [&](int i, const int* neighbours, int n_neighbours, int key) {
+                        return approximate(kernel, method, view, i, neighbours, n_neighbours, key, jump_threshold);
+                      });
 }
 
 }  // namespace dsph

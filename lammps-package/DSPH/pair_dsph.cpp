@@ -65,18 +65,12 @@ PairDSPH::~PairDSPH()
     memory->destroy(setflag);
     memory->destroy(cutsq);
   }
-  memory->destroy(material);
-  memory->destroy(volume);
-  memory->destroy(pressure);
-  memory->destroy(sound_speed);
-  memory->destroy(stress_over_rho);
-  memory->destroy(artificial);
-  memory->destroy(summed_density);
+  destroy_work_arrays();
 }
 
 /* ----------------------------------------------------------------------
-   pair_style dsph cutoff [interface M] [density continuity|summation]
-     [viscosity alpha beta] [artificial_stress eps] [xsph eps]
+   pair_style dsph cutoff [interface M] [jump_threshold T] [density continuity|summation]
+     [stress_form squared|product] [viscosity alpha beta] [artificial_stress eps] [xsph eps]
 ------------------------------------------------------------------------- */
 
 void PairDSPH::settings(int narg, char **arg)
@@ -293,10 +287,8 @@ double PairDSPH::init_one(int /*i*/, int /*j*/)
 
 /* ---------------------------------------------------------------------- */
 
-void PairDSPH::grow_work_arrays()
+void PairDSPH::destroy_work_arrays()
 {
-  if (atom->nmax <= nmax) return;
-  nmax = atom->nmax;
   memory->destroy(material);
   memory->destroy(volume);
   memory->destroy(pressure);
@@ -304,6 +296,15 @@ void PairDSPH::grow_work_arrays()
   memory->destroy(stress_over_rho);
   memory->destroy(artificial);
   memory->destroy(summed_density);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDSPH::grow_work_arrays()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  destroy_work_arrays();
   memory->create(material, nmax, "dsph:material");
   memory->create(volume, nmax, "dsph:volume");
   memory->create(pressure, nmax, "dsph:pressure");

@@ -80,6 +80,7 @@ class PairDSPH : public Pair {
   std::vector<int> interface_atoms;    // local, for the summation volumes
 
   void grow_work_arrays();
+  void destroy_work_arrays();
   void forward_volumes();
   int gather_candidates(int i);
   void compute_summation_volumes(const dsph::CubicSplineKernel &kernel);

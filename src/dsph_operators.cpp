@@ -1,5 +1,7 @@
 #include "dsph_operators.h"
 
+#include "dsph_operator_sums.h"
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <utility>
@@ -91,109 +93,6 @@ void KeyPointSearch::offer(int index, double distance_squared, std::int64_t id)
 }
 
 namespace {
-
-// The sums of method.md over one set of particles (S_i or D_i), for NF sampled fields at
-// once: the fields share every kernel value, so a velocity gradient costs one pass.
-template <int D, int NF>
-struct SetSums {
-  using Vec = Eigen::Matrix<double, D, 1>;
-  using Mat = Eigen::Matrix<double, D, D>;
-  using Fields = Eigen::Matrix<double, NF, 1>;
-  using Grads = Eigen::Matrix<double, D, NF>;  // column c: a gradient sum of field c
-  int count = 0;
-  double w = 0.0;              // sum W V
-  Fields fw = Fields::Zero();  // sum f W V
-  Vec g = Vec::Zero();         // sum grad W V
-  Grads fg = Grads::Zero();    // sum f grad W V (ISPH gradient)
-  Grads dg = Grads::Zero();    // sum (f_j - f_i) grad W V
-  Mat moment = Mat::Zero();    // M = sum V grad W (x_j - x_i)^T
-
-  void add_self(double w0_volume, const Fields& fi)
-  {
-    ++count;
-    w += w0_volume;
-    fw += fi * w0_volume;
-  }
-
-  void add(double wv, const Vec& gradv, const Vec& xji, const Fields& fj, const Fields& fi)
-  {
-    ++count;
-    w += wv;
-    fw += fj * wv;
-    g += gradv;
-    fg += gradv * fj.transpose();
-    dg += gradv * (fj - fi).transpose();
-    moment += gradv * xji.transpose();
-  }
-
-  SetSums& operator+=(const SetSums& o)
-  {
-    count += o.count;
-    w += o.w;
-    fw += o.fw;
-    g += o.g;
-    fg += o.fg;
-    dg += o.dg;
-    moment += o.moment;
-    return *this;
-  }
-};
-
-// Reciprocal condition number below which a correction matrix counts as degenerate.
-constexpr double kMinReciprocalCondition = 1e-8;
-
-// sigma_min / sigma_max of a d x d matrix; 0 for a zero or non-finite matrix.
-template <int D>
-double reciprocal_condition(const Eigen::Matrix<double, D, D>& moment)
-{
-  const Eigen::JacobiSVD<Eigen::Matrix<double, D, D>> svd(moment);
-  const auto& sigma = svd.singularValues();
-  if (!(sigma(0) > 0.0) || !std::isfinite(sigma(0))) return 0.0;
-  return sigma(D - 1) / sigma(0);
-}
-
-// 2 x 2 in closed form (the operators' hot path in 2D): sigma_max^2 is the larger root of
-// s^2 - |M|_F^2 s + det^2 = 0 and sigma_min sigma_max = |det|, so the ratio is
-// |det| / sigma_max^2 with no cancellation, whatever the conditioning.
-template <>
-double reciprocal_condition<2>(const Eigen::Matrix2d& moment)
-{
-  const double frobenius2 = moment.squaredNorm();
-  const double det = std::fabs(moment.determinant());
-  if (!(frobenius2 > 0.0) || !std::isfinite(frobenius2)) return 0.0;
-  const double discriminant = std::fmax(0.0, frobenius2 * frobenius2 - 4.0 * det * det);
-  const double sigma_max2 = 0.5 * (frobenius2 + std::sqrt(discriminant));
-  return det / sigma_max2;
-}
-
-template <int D>
-bool is_solvable(const Eigen::Matrix<double, D, D>& moment, int count)
-{
-  if (count < D + 1) return false;
-  return reciprocal_condition<D>(moment) >= kMinReciprocalCondition;
-}
-
-// The result for NF fields: values and gradients (grad(a, c) = d f_c / d x_a).
-template <int D, int NF>
-struct FieldsResult {
-  Eigen::Matrix<double, NF, 1> f;
-  Eigen::Matrix<double, D, NF> grad;
-  bool interface = false;
-  bool fallback = false;
-};
-
-template <int D, int NF>
-void cspm(const SetSums<D, NF>& all, const Eigen::Matrix<double, NF, 1>& fi, FieldsResult<D, NF>& out)
-{
-  if (all.w > 0.0 && is_solvable<D>(all.moment, all.count)) {
-    out.f = all.fw / all.w;
-    out.grad = all.moment.partialPivLu().solve(all.dg);
-  } else {
-    out.fallback = true;
-    out.f = fi;
-    out.grad.setZero();
-  }
-}
 
 template <int NF>
 Eigen::Matrix<double, NF, 1> fields_at(const double* f, int stride, int j)
@@ -310,42 +209,23 @@ FieldsResult<D, NF> approximate_in(const CubicSplineKernel& kernel, Method metho
     (p.material[j] == mi ? same : foreign).add(wv, gradv, -xij, field_at(j), fi);
   }
 
-  FieldsResult<D, NF> out;
-  out.interface = foreign.count > 0;
-  SetSums<D, NF> all = same;
-  all += foreign;
-
-  switch (method) {
-    case Method::isph:
-      out.f = all.fw;
-      out.grad = all.fg;
-      return out;
-    case Method::cspm: cspm<D, NF>(all, fi, out); return out;
-    case Method::dsph:
-    case Method::adaptive: break;
-  }
-  // Away from an interface every DSPH variant, and adaptive, is CSPM.
-  if (!out.interface) {
-    cspm<D, NF>(all, fi, out);
-    return out;
-  }
-  // A degenerate S_i falls back for adaptive as for dsph: CSPM, counted.
-  if (!(same.w > 0.0) || !is_solvable<D>(same.moment, same.count)) {
-    cspm<D, NF>(all, fi, out);
-    out.fallback = true;
-    return out;
-  }
-  const auto lu = same.moment.partialPivLu();
-  if (key < 0) {
-    // x_k = x_j: the foreign terms cancel, leaving CSPM over the same material.
-    out.f = same.fw / same.w;
-    out.grad = lu.solve(same.dg);
-  } else {
+  const bool interface = foreign.count > 0;
+  if (method == Method::dsph && key >= 0 && interface && same.w > 0.0 && is_solvable<D>(same.moment, same.count)) {
+    // One key point for the foreign domain: its value replaces every foreign sample.
+    SetSums<D, NF> all = same;
+    all += foreign;
+    FieldsResult<D, NF> out;
+    out.interface = true;
     const Fields fk = field_at(key);
+    const Eigen::Matrix<double, D, D> inverse = same.moment.inverse();
     out.f = (all.fw - fk * foreign.w) / same.w;
-    out.grad = lu.solve(Eigen::Matrix<double, D, NF>(all.dg - foreign.g * (fk - fi).transpose()));
+    out.grad.noalias() = inverse * (all.dg - foreign.g * (fk - fi).transpose());
+    return out;
   }
-  if (method == Method::adaptive) {
+  FieldsResult<D, NF> out = finish_operator<D, NF>(method, same, foreign, fi);
+  if (method == Method::adaptive && interface && !out.fallback) {
+    SetSums<D, NF> all = same;
+    all += foreign;
     FieldsResult<D, NF> full;
     cspm<D, NF>(all, fi, full);
     // A degenerate M(N_i) leaves no CSPM to choose: DSPH, which is well posed, stands.

@@ -1,0 +1,227 @@
+// The sums behind method.md's operators and the operators computed from them.  The sums
+// are additive over neighbours, so they can be gathered one particle at a time
+// (approximate() in dsph_operators.cpp, over a candidate list) or one pair at a time for
+// both particles of the pair (add_pair, for a pair style's half neighbour list); both end
+// in finish_operator().  Independent of LAMMPS.
+#pragma once
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "dsph_operators.h"
+
+namespace dsph {
+
+// Which sums a SetSums gathers (the count of particles always): the operators need only
+// some of them, and a pair loop pays for every one it gathers.
+enum SumSelection : unsigned {
+  kValueSums = 1,      // sum W V and sum f W V: values
+  kIsphSums = 2,       // sum f grad W V: the ISPH gradient
+  kCorrectedSums = 4,  // sum (f_j - f_i) grad W V and M: CSPM / DSPH gradients and degeneracy
+  kKeyPointSums = 8,   // sum grad W V: DSPH with one key point for the foreign domain
+  kAllSums = 15,
+};
+
+// An R x C sum where it is gathered, an empty matrix where it is not (less to zero and to
+// carry through a pair loop's cache).
+template <bool Gathered, int R, int C>
+using SumMatrix = Eigen::Matrix<double, Gathered ? R : 0, Gathered ? C : 0>;
+
+// The sums of method.md over one set of particles (S_i or D_i) for NF fields at once: the
+// fields share every kernel value, so a velocity gradient costs one pass.
+template <int D, int NF, unsigned Sums = kAllSums>
+struct SetSums {
+  static constexpr bool kValue = (Sums & kValueSums) != 0;
+  static constexpr bool kIsph = (Sums & kIsphSums) != 0;
+  static constexpr bool kCorrected = (Sums & kCorrectedSums) != 0;
+  static constexpr bool kKeyPoint = (Sums & kKeyPointSums) != 0;
+  using Vec = Eigen::Matrix<double, D, 1>;
+  using Fields = Eigen::Matrix<double, NF, 1>;
+  int count = 0;
+  double w = 0.0;                                                     // sum W V
+  SumMatrix<kValue, NF, 1> fw = SumMatrix<kValue, NF, 1>::Zero();     // sum f W V
+  SumMatrix<kKeyPoint, D, 1> g = SumMatrix<kKeyPoint, D, 1>::Zero();  // sum grad W V
+  // Column c: a gradient sum of field c.
+  SumMatrix<kIsph, D, NF> fg = SumMatrix<kIsph, D, NF>::Zero();              // sum f grad W V (ISPH)
+  SumMatrix<kCorrected, D, NF> dg = SumMatrix<kCorrected, D, NF>::Zero();    // sum (f_j - f_i) grad W V
+  SumMatrix<kCorrected, D, D> moment = SumMatrix<kCorrected, D, D>::Zero();  // M = sum V grad W (x_j - x_i)^T
+
+  void add_self(double w0_volume, const Fields& fi)
+  {
+    ++count;
+    if constexpr (kValue) {
+      w += w0_volume;
+      fw += fi * w0_volume;
+    }
+  }
+
+  // wv = W_ij V_j, gradv = grad_i W_ij V_j, xji = x_j - x_i.
+  void add(double wv, const Vec& gradv, const Vec& xji, const Fields& fj, const Fields& fi)
+  {
+    ++count;
+    if constexpr (kValue) {
+      w += wv;
+      fw += fj * wv;
+    }
+    if constexpr (kKeyPoint) g += gradv;
+    if constexpr (kIsph) fg += gradv * fj.transpose();
+    if constexpr (kCorrected) {
+      dg += gradv * (fj - fi).transpose();
+      moment += gradv * xji.transpose();
+    }
+  }
+
+  SetSums& operator+=(const SetSums& o)
+  {
+    count += o.count;
+    w += o.w;
+    fw += o.fw;
+    g += o.g;
+    fg += o.fg;
+    dg += o.dg;
+    moment += o.moment;
+    return *this;
+  }
+};
+
+// Reciprocal condition number below which a correction matrix counts as degenerate.
+constexpr double kMinReciprocalCondition = 1e-8;
+
+// sigma_min / sigma_max of a d x d matrix; 0 for a zero or non-finite matrix.
+template <int D>
+double reciprocal_condition(const Eigen::Matrix<double, D, D>& moment)
+{
+  const Eigen::JacobiSVD<Eigen::Matrix<double, D, D>> svd(moment);
+  const auto& sigma = svd.singularValues();
+  if (!(sigma(0) > 0.0) || !std::isfinite(sigma(0))) return 0.0;
+  return sigma(D - 1) / sigma(0);
+}
+
+// 2 x 2 in closed form (the operators' hot path in 2D): sigma_max^2 is the larger root of
+// s^2 - |M|_F^2 s + det^2 = 0 and sigma_min sigma_max = |det|, so the ratio is
+// |det| / sigma_max^2 with no cancellation, whatever the conditioning.
+template <>
+inline double reciprocal_condition<2>(const Eigen::Matrix2d& moment)
+{
+  const double frobenius2 = moment.squaredNorm();
+  const double det = std::fabs(moment.determinant());
+  if (!(frobenius2 > 0.0) || !std::isfinite(frobenius2)) return 0.0;
+  const double discriminant = std::fmax(0.0, frobenius2 * frobenius2 - 4.0 * det * det);
+  const double sigma_max2 = 0.5 * (frobenius2 + std::sqrt(discriminant));
+  return det / sigma_max2;
+}
+
+template <int D>
+bool is_solvable(const Eigen::Matrix<double, D, D>& moment, int count)
+{
+  if (count < D + 1) return false;
+  return reciprocal_condition<D>(moment) >= kMinReciprocalCondition;
+}
+
+// The result for NF fields: values and gradients (grad(a, c) = d f_c / d x_a).
+template <int D, int NF>
+struct FieldsResult {
+  Eigen::Matrix<double, NF, 1> f;
+  Eigen::Matrix<double, D, NF> grad;
+  bool interface = false;
+  bool fallback = false;
+};
+
+// CSPM over the sums `all`; the fallback (f_i, zero gradient) where M is degenerate.  The
+// moment matrix is at most 3 x 3, so its inverse is closed form (no LU of dynamic size).
+template <int D, int NF, unsigned Sums>
+void cspm(const SetSums<D, NF, Sums>& all, const Eigen::Matrix<double, NF, 1>& fi, FieldsResult<D, NF>& out)
+{
+  static_assert(SetSums<D, NF, Sums>::kCorrected && SetSums<D, NF, Sums>::kValue,
+                "CSPM needs the value and corrected sums");
+  if (all.w > 0.0 && is_solvable<D>(all.moment, all.count)) {
+    out.f = all.fw / all.w;
+    out.grad.noalias() = all.moment.inverse() * all.dg;
+  } else {
+    out.fallback = true;
+    out.f = fi;
+    out.grad.setZero();
+  }
+}
+
+// The operator at particle i from the sums over its own material (`same`, i's own term
+// included) and over the other materials (`foreign`), for every method with the key point
+// x_k = x_j.  For Method::adaptive this is the DSPH candidate only: the choice between it
+// and CSPM (approximate() does it) needs the neighbours again.  With sums that lack the
+// corrected part only Method::isph is available; with sums that lack the ISPH part, every
+// method but isph.
+template <int D, int NF, unsigned Sums>
+FieldsResult<D, NF> finish_operator(Method method, const SetSums<D, NF, Sums>& same,
+                                    const SetSums<D, NF, Sums>& foreign, const Eigen::Matrix<double, NF, 1>& fi)
+{
+  FieldsResult<D, NF> out;
+  out.interface = foreign.count > 0;
+  SetSums<D, NF, Sums> all = same;
+  all += foreign;
+  if (method == Method::isph) {
+    if constexpr (SetSums<D, NF, Sums>::kValue)
+      out.f = all.fw;
+    else
+      out.f = fi;  // value sums not gathered: the value is not asked for
+    if constexpr (SetSums<D, NF, Sums>::kIsph)
+      out.grad = all.fg;
+    else
+      out.grad.setZero();  // ISPH sums not gathered: the gradient is not asked for
+    return out;
+  }
+  if constexpr (SetSums<D, NF, Sums>::kCorrected) {
+    // Away from an interface every DSPH variant, and adaptive, is CSPM.
+    if (method == Method::cspm || !out.interface) {
+      cspm<D, NF>(all, fi, out);
+      return out;
+    }
+    // A degenerate S_i falls back, for adaptive as for dsph: CSPM, counted.
+    if (!(same.w > 0.0) || !is_solvable<D>(same.moment, same.count)) {
+      cspm<D, NF>(all, fi, out);
+      out.fallback = true;
+      return out;
+    }
+    // x_k = x_j: the foreign terms cancel, leaving CSPM over the same material.
+    out.f = same.fw / same.w;
+    out.grad.noalias() = same.moment.inverse() * same.dg;
+  } else {
+    out.f = fi;  // not reached: the caller asked for sums without the corrected part
+    out.grad.setZero();
+    out.fallback = true;
+  }
+  return out;
+}
+
+// The sums one particle gathers, split by material.
+template <int D, int NF, unsigned Sums>
+struct ParticleSums {
+  SetSums<D, NF, Sums> same, foreign;
+
+  // Starts over with i's own term: w0_volume = W(0) V_i.
+  void reset(double w0_volume, const Eigen::Matrix<double, NF, 1>& fi)
+  {
+    same = SetSums<D, NF, Sums>();
+    foreign = SetSums<D, NF, Sums>();
+    same.add_self(w0_volume, fi);
+  }
+
+  FieldsResult<D, NF> finish(Method method, const Eigen::Matrix<double, NF, 1>& fi) const
+  {
+    return finish_operator<D, NF, Sums>(method, same, foreign, fi);
+  }
+};
+
+// The pair (i, j) added to the sums of both particles (to j's only when sums_j is not
+// null): the kernel is evaluated once for both.  w = W(r_ij), grad_i = grad_i W_ij
+// (zero for coincident particles), xij = x_i - x_j; grad_j W_ji = -grad_i W_ij.
+template <int D, int NF, unsigned Sums>
+inline void add_pair(ParticleSums<D, NF, Sums>& sums_i, ParticleSums<D, NF, Sums>* sums_j, bool same_material, double w,
+                     const Eigen::Matrix<double, D, 1>& grad_i, const Eigen::Matrix<double, D, 1>& xij, double volume_i,
+                     double volume_j, const Eigen::Matrix<double, NF, 1>& fi, const Eigen::Matrix<double, NF, 1>& fj)
+{
+  using Vec = Eigen::Matrix<double, D, 1>;
+  (same_material ? sums_i.same : sums_i.foreign).add(w * volume_j, Vec(grad_i * volume_j), Vec(-xij), fj, fi);
+  if (sums_j) (same_material ? sums_j->same : sums_j->foreign).add(w * volume_i, Vec(grad_i * -volume_i), xij, fi, fj);
+}
+
+}  // namespace dsph

@@ -13,9 +13,11 @@
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
+#include "neigh_request.h"
 #include "neighbor.h"
 #include "update.h"
 
+#include "dsph_operator_sums.h"
 #include "dsph_sph.h"
 
 #include <Eigen/Dense>
@@ -24,6 +26,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 using namespace LAMMPS_NS;
 
@@ -46,13 +49,15 @@ PairDSPH::PairDSPH(LAMMPS *lmp) :
     Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph),
     jump_threshold(dsph::kDefaultJumpThreshold), summation(false), stress_product(false),
     pressure_only(false), viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0),
-    xsph_epsilon(0.0), fix(nullptr), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
-    sound_speed(nullptr), stress_over_rho(nullptr), artificial(nullptr), summed_density(nullptr)
+    xsph_epsilon(0.0), fix(nullptr), half_list(nullptr), nmax(0), material(nullptr),
+    volume(nullptr), pressure(nullptr), sound_speed(nullptr), stress_over_rho(nullptr),
+    artificial(nullptr), summed_density(nullptr)
 {
   restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
   one_coeff = 1;
   single_enable = 0;
-  // A full list with writes to i only: the virial is tallied per pair, not by fdotr.
+  // Pairs with ghosts are evaluated on both ranks (a newton-off half list) and ghosts get
+  // no forces: the virial is tallied per pair, not by fdotr.
   no_virial_fdotr_compute = 1;
   comm_forward = 10;    // rho, vest (3), deviatoric stress (6)
 }
@@ -275,7 +280,22 @@ void PairDSPH::init_style()
   for (const auto &m : materials)
     if (m.has_strength() || m.strength.viscosity > 0.0) pressure_only = false;
 
-  neighbor->add_request(this, NeighConst::REQ_FULL);
+  // The full list serves the operators that need all neighbours of an atom at once (the
+  // interface volumes and the adaptive choice); the half list, built from it, every sum
+  // that can be gathered pair by pair.  Newton off: a pair with a ghost is evaluated on
+  // both ranks, so nothing is written to ghosts and nothing is reverse-communicated.
+  neighbor->add_request(this, NeighConst::REQ_FULL)->set_id(FULL_LIST);
+  neighbor->add_request(this, NeighConst::REQ_NEWTON_OFF)->set_id(HALF_LIST);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDSPH::init_list(int id, NeighList *ptr)
+{
+  if (id == FULL_LIST)
+    list = ptr;
+  else
+    half_list = ptr;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -369,31 +389,103 @@ void PairDSPH::sum_density()
 {
   if (!summation) return;
   grow_work_arrays();
+  if (domain->dimension == 2)
+    sum_density_in<2>();
+  else
+    sum_density_in<3>();
+}
+
+/* ----------------------------------------------------------------------
+   The density operator applied to f = m / V, its sums gathered over the half list.
+------------------------------------------------------------------------- */
+
+template <int D> void PairDSPH::sum_density_in()
+{
+  using Field = Eigen::Matrix<double, 1, 1>;
   const int nall = atom->nlocal + atom->nghost;
   const int *type = atom->type;
-  const dsph::CubicSplineKernel kernel(domain->dimension, smoothing_length());
+  const double *mass = atom->mass;
+  const dsph::CubicSplineKernel kernel(D, smoothing_length());
 
   if (interface_method == dsph::Method::isph) {
     // sum_j (m_j / V_j) W_ij V_j = sum_j m_j W_ij whatever the volumes: V = 1, f = m.
     for (int i = 0; i < nall; ++i) {
       material[i] = type_material[type[i]];
       volume[i] = 1.0;
-      summed_density[i] = atom->mass[type[i]];
+      summed_density[i] = mass[type[i]];
     }
-  } else {
-    compute_summation_volumes(kernel);
-    for (int i = 0; i < nall; ++i) summed_density[i] = atom->mass[type[i]] / volume[i];
+    auto &sums = gather_pair_sums<D, 1, dsph::kValueSums>(kernel, summed_density, 1);
+    for (int ii = 0; ii < half_list->inum; ++ii) {
+      const int i = half_list->ilist[ii];
+      atom->rho[i] = sums[i].finish(dsph::Method::isph, Field(summed_density[i])).f(0);
+    }
+    return;
   }
 
-  // The density operator applied to f = m / V with those volumes.
+  compute_summation_volumes<D>(kernel);
+  for (int i = 0; i < nall; ++i) summed_density[i] = mass[type[i]] / volume[i];
+  auto &sums =
+      gather_pair_sums<D, 1, dsph::kValueSums | dsph::kCorrectedSums>(kernel, summed_density, 1);
   const dsph::ParticleView view{atom->x[0], volume, material, summed_density};
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int jnum = gather_candidates(i);
-    atom->rho[i] = dsph::approximate(kernel, interface_method, view, i, candidates.data(), jnum, -1,
-                                     jump_threshold)
-                       .f;
+  for (int ii = 0; ii < half_list->inum; ++ii) {
+    const int i = half_list->ilist[ii];
+    const Field fi(summed_density[i]);
+    if (interface_method == dsph::Method::adaptive && sums[i].foreign.count > 0) {
+      // The adaptive choice needs the neighbours again (the own-material model fit).
+      const int jnum = gather_candidates(i);
+      atom->rho[i] = dsph::approximate(kernel, interface_method, view, i, candidates.data(), jnum,
+                                       -1, jump_threshold)
+                         .f;
+    } else {
+      atom->rho[i] = sums[i].finish(interface_method, fi).f(0);
+    }
   }
+}
+
+/* ----------------------------------------------------------------------
+   The sums of the operator for the NF fields at field[stride * j + c] (with volume[] and
+   material[] of local and ghost atoms), gathered over the half list: each pair once, the
+   kernel evaluated once for both atoms, written to local atoms only (a newton-off list
+   holds a pair with a ghost on both ranks).
+------------------------------------------------------------------------- */
+
+template <int D, int NF, unsigned Sums>
+std::vector<dsph::ParticleSums<D, NF, Sums>> &
+PairDSPH::gather_pair_sums(const dsph::CubicSplineKernel &kernel, const double *field, int stride)
+{
+  using Sum = dsph::ParticleSums<D, NF, Sums>;
+  using Vec = Eigen::Matrix<double, D, 1>;
+  using Fields = Eigen::Matrix<double, NF, 1>;
+  auto &sums = std::get<std::vector<Sum>>(pair_sums);
+  const int nlocal = atom->nlocal;
+  if (static_cast<int>(sums.size()) < nlocal) sums.resize(nlocal);
+  const auto fields_of = [&](int j) {
+    return Fields(Eigen::Map<const Fields>(field + static_cast<long>(stride) * j));
+  };
+  const double w0 = kernel.value(0.0);
+  for (int i = 0; i < nlocal; ++i) sums[i].reset(w0 * volume[i], fields_of(i));
+
+  double **x = atom->x;
+  const double cutoff_squared = cutoff * cutoff;
+  for (int ii = 0; ii < half_list->inum; ++ii) {
+    const int i = half_list->ilist[ii];
+    const Fields fi = fields_of(i);
+    const int *jlist = half_list->firstneigh[i];
+    const int jnum = half_list->numneigh[i];
+    for (int n = 0; n < jnum; ++n) {
+      const int j = jlist[n] & NEIGHMASK;
+      Vec xij;
+      for (int a = 0; a < D; ++a) xij(a) = x[i][a] - x[j][a];
+      const double rsq = xij.squaredNorm();
+      if (rsq >= cutoff_squared) continue;
+      const double r = std::sqrt(rsq);
+      const Vec grad_i = r > 0.0 ? Vec((kernel.derivative(r) / r) * xij) : Vec(Vec::Zero());
+      dsph::add_pair<D, NF, Sums>(sums[i], j < nlocal ? &sums[j] : nullptr,
+                                  material[i] == material[j], kernel.value(r), grad_i, xij,
+                                  volume[i], volume[j], fi, fields_of(j));
+    }
+  }
+  return sums;
 }
 
 /* ----------------------------------------------------------------------
@@ -401,26 +493,28 @@ void PairDSPH::sum_density()
    volume[] of local and ghost atoms; material[] filled too.
 ------------------------------------------------------------------------- */
 
-void PairDSPH::compute_summation_volumes(const dsph::CubicSplineKernel &kernel)
+template <int D> void PairDSPH::compute_summation_volumes(const dsph::CubicSplineKernel &kernel)
 {
   const int nall = atom->nlocal + atom->nghost;
   const int *type = atom->type;
-  for (int i = 0; i < nall; ++i) material[i] = type_material[type[i]];
+  for (int i = 0; i < nall; ++i) {
+    material[i] = type_material[type[i]];
+    volume[i] = 1.0;
+    summed_density[i] = 1.0;
+  }
   const bool refine =
       interface_method == dsph::Method::dsph || interface_method == dsph::Method::adaptive;
 
-  // Volumes from the current positions, V = 1 / sum_k W (all materials).  With last step's
-  // m / rho instead, the normalised sums would ignore compression altogether, and a
-  // continuity density filtered by them every step drifts (measured in the shock tube).
-  // The same pass finds the interface atoms.
+  // Volumes from the current positions, V = 1 / sum_k W (all materials): the value sums of
+  // f = 1 with unit volumes.  With last step's m / rho instead, the normalised sums would
+  // ignore compression altogether, and a continuity density filtered by them every step
+  // drifts (measured in the shock tube).  The same pass finds the interface atoms.
+  const auto &number_density = gather_pair_sums<D, 1, dsph::kValueSums>(kernel, summed_density, 1);
   interface_atoms.clear();
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int jnum = gather_candidates(i);
-    bool interface = false;
-    volume[i] = 1.0 / dsph::number_density(kernel, atom->x[0], i, candidates.data(), jnum, material,
-                                           refine ? &interface : nullptr);
-    if (interface) interface_atoms.push_back(i);
+  for (int ii = 0; ii < half_list->inum; ++ii) {
+    const int i = half_list->ilist[ii];
+    volume[i] = 1.0 / (number_density[i].same.w + number_density[i].foreign.w);
+    if (number_density[i].foreign.count > 0) interface_atoms.push_back(i);
   }
   forward_volumes();
   if (!refine) return;
@@ -470,10 +564,37 @@ void PairDSPH::compute(int eflag, int vflag)
   // (fix dsph may reset it in setup) and deviatoric stress (advanced by fix dsph).
   comm->forward_comm(this);
 
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
+  const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; ++i) point_state(i);
 
+  // ISPH's velocity gradient needs only its own sums; the normalised operators need the
+  // corrected ones.
+  const bool isph = interface_method == dsph::Method::isph;
+  if (domain->dimension == 2) {
+    if (isph)
+      compute_in<2, dsph::kIsphSums>();
+    else
+      compute_in<2, dsph::kValueSums | dsph::kCorrectedSums>();
+  } else {
+    if (isph)
+      compute_in<3, dsph::kIsphSums>();
+    else
+      compute_in<3, dsph::kValueSums | dsph::kCorrectedSums>();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   One pass over the half list: forces, energy rates, XSPH and the sums of the velocity
+   gradient, each pair evaluated once and written to both atoms (to local atoms only: a
+   newton-off list holds a pair with a ghost on both ranks).  The forces do not depend on
+   this step's velocity gradient, so both come from the same pass.  Then per atom: L by the
+   interface operator, strain rate, spin and density rate.
+------------------------------------------------------------------------- */
+
+template <int D, unsigned Sums> void PairDSPH::compute_in()
+{
+  using Sum = dsph::ParticleSums<D, D, Sums>;
+  using VecD = Eigen::Matrix<double, D, 1>;
   double **x = atom->x;
   double **f = atom->f;
   double **vest = atom->vest;
@@ -482,70 +603,56 @@ void PairDSPH::compute(int eflag, int vflag)
   double *desph = atom->desph;
   const double *mass = atom->mass;
   const int *type = atom->type;
-  const int dim = domain->dimension;
+  const int nlocal = atom->nlocal;
   const double h = smoothing_length();
-  const dsph::CubicSplineKernel kernel(dim, h);
-  const dsph::ParticleView view{x[0], volume, material, nullptr};
+  const dsph::CubicSplineKernel kernel(D, h);
   const double cutoff_squared = cutoff * cutoff;
+  const bool xsph = xsph_epsilon > 0.0;
+  const bool artificial_stress = artificial_stress_epsilon > 0.0;
 
-  int interfaces = 0, fallbacks = 0;
-  double max_strain_rate = 0.0;
-  double min_crossing_time = INFINITY;
-
-  // Velocity gradient by the interface operator: strain rate, spin and density rate.
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    const int jnum = gather_candidates(i);
-    const dsph::VelocityGradient gradient = dsph::approximate_velocity_gradient(
-        kernel, interface_method, view, vest[0], i, candidates.data(), jnum, -1, jump_threshold);
-    Eigen::Matrix3d L;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) L(a, b) = gradient.L[a][b];
-    const Eigen::Matrix3d D = 0.5 * (L + L.transpose());
-    double *state = fix->state[i];
-    dsph::symmetric_to_voigt(D, state + FixDSPH::STRAIN_RATE);
-    dsph::skew_to_components(0.5 * (L - L.transpose()), state + FixDSPH::SPIN);
-    state[FixDSPH::INTERFACE] = gradient.interface ? 1.0 : 0.0;
-    state[FixDSPH::FALLBACK] = gradient.fallback ? 1.0 : 0.0;
-    drho[i] = summation ? 0.0 : -rho[i] * L.trace();
-
-    interfaces += gradient.interface;
-    fallbacks += gradient.fallback;
-    max_strain_rate = MAX(max_strain_rate, dsph::strain_rate_norm(D));
-    const double speed =
-        std::sqrt(vest[i][0] * vest[i][0] + vest[i][1] * vest[i][1] + vest[i][2] * vest[i][2]);
-    const double signal = sound_speed[i] + speed;
-    if (signal > 0.0) min_crossing_time = MIN(min_crossing_time, h / signal);
+  auto &sums = std::get<std::vector<Sum>>(pair_sums);
+  if (static_cast<int>(sums.size()) < nlocal) sums.resize(nlocal);
+  const auto velocity_of = [&](int j) {
+    return VecD(Eigen::Map<const VecD>(vest[j]));
+  };
+  const double w0 = kernel.value(0.0);
+  for (int i = 0; i < nlocal; ++i) {
+    sums[i].reset(w0 * volume[i], velocity_of(i));
+    double *xsph_i = fix->state[i] + FixDSPH::XSPH;
+    xsph_i[0] = xsph_i[1] = xsph_i[2] = 0.0;
   }
-  fix->interface_count = interfaces;
-  fix->fallback_count = fallbacks;
-  fix->max_strain_rate = max_strain_rate;
-  fix->min_crossing_time = min_crossing_time;
 
-  // Forces, energy rates and the XSPH correction over all neighbours of every material.
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
+  for (int ii = 0; ii < half_list->inum; ++ii) {
+    const int i = half_list->ilist[ii];
     const double mi = mass[type[i]];
+    const VecD vi = velocity_of(i);
     const Eigen::Matrix3d Si =
         pressure_only ? Eigen::Matrix3d::Zero() : dsph::symmetric_from_voigt(stress_over_rho[i]);
-    const Eigen::Matrix3d Ri = artificial_stress_epsilon > 0.0
-                                   ? dsph::symmetric_from_voigt(artificial[i])
-                                   : Eigen::Matrix3d::Zero();
-    double *xsph = fix->state[i] + FixDSPH::XSPH;
-    xsph[0] = xsph[1] = xsph[2] = 0.0;
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
+    const Eigen::Matrix3d Ri =
+        artificial_stress ? dsph::symmetric_from_voigt(artificial[i]) : Eigen::Matrix3d::Zero();
+    const int *jlist = half_list->firstneigh[i];
+    const int jnum = half_list->numneigh[i];
     for (int n = 0; n < jnum; ++n) {
       const int j = jlist[n] & NEIGHMASK;
       const Eigen::Vector3d xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
       const double rsq = xij.squaredNorm();
-      if (rsq >= cutoff_squared || rsq == 0.0) continue;
+      if (rsq >= cutoff_squared) continue;
+      const bool j_local = j < nlocal;
       const double r = std::sqrt(rsq);
+      const double dw_over_r = r > 0.0 ? kernel.derivative(r) / r : 0.0;
+      const double w =
+          (Sums & dsph::kValueSums) != 0 || xsph || artificial_stress ? kernel.value(r) : 0.0;
+      const VecD xij_d = xij.template head<D>();
+      dsph::add_pair<D, D, Sums>(sums[i], j_local ? &sums[j] : nullptr, material[i] == material[j],
+                                 w, VecD(dw_over_r * xij_d), xij_d, volume[i], volume[j], vi,
+                                 velocity_of(j));
+      // Coincident particles exert no force on each other.
+      if (rsq == 0.0) continue;
+
       const double mj = mass[type[j]];
-      const Eigen::Vector3d grad_w = (kernel.derivative(r) / r) * xij;
+      const Eigen::Vector3d grad_w = dw_over_r * xij;
       const Eigen::Vector3d vij(vest[i][0] - vest[j][0], vest[i][1] - vest[j][1],
                                 vest[i][2] - vest[j][2]);
-
       const double viscosity = dsph::monaghan_viscosity(
           viscosity_alpha, viscosity_beta, cutoff, vij.dot(xij), rsq,
           0.5 * (sound_speed[i] + sound_speed[j]), 0.5 * (rho[i] + rho[j]));
@@ -562,29 +669,87 @@ void PairDSPH::compute(int eflag, int vflag)
         const Eigen::Matrix3d Sj = dsph::symmetric_from_voigt(stress_over_rho[j]);
         Eigen::Matrix3d pair_tensor = stress_product ? Eigen::Matrix3d(Si / rho[j] + Sj / rho[i])
                                                      : Eigen::Matrix3d(Si / rho[i] + Sj / rho[j]);
-        if (artificial_stress_epsilon > 0.0) {
+        if (artificial_stress) {
           // f = W(r) / W(mean spacing), the spacing from the particle volumes.
-          const double spacing = 0.5 * (spacing_of(volume[i], dim) + spacing_of(volume[j], dim));
-          const double ratio = kernel.value(r) / kernel.value(spacing);
+          const double spacing = 0.5 * (spacing_of(volume[i], D) + spacing_of(volume[j], D));
+          const double ratio = w / kernel.value(spacing);
           pair_tensor +=
               (Ri + dsph::symmetric_from_voigt(artificial[j])) * (ratio * ratio * ratio * ratio);
         }
         pair_tensor.diagonal().array() -= viscosity;
         force = (mi * mj) * (pair_tensor * grad_w);
       }
-      f[i][0] += force(0);
-      f[i][1] += force(1);
-      f[i][2] += force(2);
-      desph[i] -= 0.5 * force.dot(vij);
-      if (xsph_epsilon > 0.0) {
-        const double weight = mj / (0.5 * (rho[i] + rho[j])) * kernel.value(r);
-        for (int a = 0; a < 3; ++a) xsph[a] -= weight * vij(a);
+      // The pair tensor is symmetric in i and j and grad W antisymmetric: j gets -force,
+      // and the same energy rate.
+      const double energy_rate = 0.5 * force.dot(vij);
+      for (int a = 0; a < 3; ++a) f[i][a] += force(a);
+      desph[i] -= energy_rate;
+      if (j_local) {
+        for (int a = 0; a < 3; ++a) f[j][a] -= force(a);
+        desph[j] -= energy_rate;
+      }
+      if (xsph) {
+        const double weight = w / (0.5 * (rho[i] + rho[j]));
+        double *xsph_i = fix->state[i] + FixDSPH::XSPH;
+        for (int a = 0; a < 3; ++a) xsph_i[a] -= (mj * weight) * vij(a);
+        if (j_local) {
+          double *xsph_j = fix->state[j] + FixDSPH::XSPH;
+          for (int a = 0; a < 3; ++a) xsph_j[a] += (mi * weight) * vij(a);
+        }
       }
       if (evflag)
-        ev_tally_xyz_full(i, 0.0, 0.0, force(0), force(1), force(2), xij(0), xij(1), xij(2));
+        ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, force(0), force(1), force(2), xij(0), xij(1),
+                     xij(2));
     }
-    for (int a = 0; a < 3; ++a) xsph[a] *= xsph_epsilon;
   }
+
+  // Velocity gradient by the interface operator: strain rate, spin and density rate.
+  int interfaces = 0, fallbacks = 0;
+  double max_strain_rate = 0.0;
+  double min_crossing_time = INFINITY;
+  const dsph::ParticleView view{x[0], volume, material, nullptr};
+  for (int ii = 0; ii < half_list->inum; ++ii) {
+    const int i = half_list->ilist[ii];
+    Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
+    bool interface, fallback;
+    if (interface_method == dsph::Method::adaptive && sums[i].foreign.count > 0) {
+      // The adaptive choice needs the neighbours again (the own-material model fit).
+      const int jnum = gather_candidates(i);
+      const dsph::VelocityGradient gradient = dsph::approximate_velocity_gradient(
+          kernel, interface_method, view, vest[0], i, candidates.data(), jnum, -1, jump_threshold);
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) L(a, b) = gradient.L[a][b];
+      interface = gradient.interface;
+      fallback = gradient.fallback;
+    } else {
+      const dsph::FieldsResult<D, D> gradient = sums[i].finish(interface_method, velocity_of(i));
+      // grad(a, c) = d v_c / d x_a, so L = grad^T.
+      L.template topLeftCorner<D, D>() = gradient.grad.transpose();
+      interface = gradient.interface;
+      fallback = gradient.fallback;
+    }
+    const Eigen::Matrix3d Dij = 0.5 * (L + L.transpose());
+    double *state = fix->state[i];
+    dsph::symmetric_to_voigt(Dij, state + FixDSPH::STRAIN_RATE);
+    dsph::skew_to_components(0.5 * (L - L.transpose()), state + FixDSPH::SPIN);
+    state[FixDSPH::INTERFACE] = interface ? 1.0 : 0.0;
+    state[FixDSPH::FALLBACK] = fallback ? 1.0 : 0.0;
+    drho[i] = summation ? 0.0 : -rho[i] * L.trace();
+    if (xsph)
+      for (int a = 0; a < 3; ++a) state[FixDSPH::XSPH + a] *= xsph_epsilon;
+
+    interfaces += interface;
+    fallbacks += fallback;
+    max_strain_rate = MAX(max_strain_rate, dsph::strain_rate_norm(Dij));
+    const double speed =
+        std::sqrt(vest[i][0] * vest[i][0] + vest[i][1] * vest[i][1] + vest[i][2] * vest[i][2]);
+    const double signal = sound_speed[i] + speed;
+    if (signal > 0.0) min_crossing_time = MIN(min_crossing_time, h / signal);
+  }
+  fix->interface_count = interfaces;
+  fix->fallback_count = fallbacks;
+  fix->max_strain_rate = max_strain_rate;
+  fix->min_crossing_time = min_crossing_time;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -15,8 +15,10 @@ PairStyle(dsph,PairDSPH);
 
 #include "dsph_kernel.h"
 #include "dsph_materials.h"
+#include "dsph_operator_sums.h"
 #include "dsph_operators.h"
 
+#include <tuple>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -35,6 +37,7 @@ class PairDSPH : public Pair {
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
+  void init_list(int, class NeighList *) override;
   double init_one(int, int) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
@@ -53,9 +56,8 @@ class PairDSPH : public Pair {
   dsph::Method interface_method;
   double jump_threshold;    // interface adaptive only
   bool summation;
-  bool stress_product;
-  bool
-      pressure_only;    // no deviatoric or artificial stress anywhere (set in init_style)    // stress_form product: (sigma_i + sigma_j) / (rho_i rho_j)
+  bool stress_product;    // stress_form product: (sigma_i + sigma_j) / (rho_i rho_j)
+  bool pressure_only;     // no deviatoric or artificial stress anywhere (set in init_style)
   double viscosity_alpha, viscosity_beta;
   double artificial_stress_epsilon;
   double xsph_epsilon;
@@ -64,6 +66,8 @@ class PairDSPH : public Pair {
   std::vector<int> type_material;           // atom type -> index into materials
 
   FixDSPH *fix;
+  enum { FULL_LIST, HALF_LIST };
+  class NeighList *half_list;    // newton off, built from the full list (`list`)
   // What a forward communication carries: the state ghosts need for the forces (rho, vest,
   // deviatoric stress) or, inside sum_density(), the volumes.
   enum class CommStage { STATE, VOLUME };
@@ -76,6 +80,15 @@ class PairDSPH : public Pair {
   double **stress_over_rho;    // sigma / rho, 6 symmetric components
   double **artificial;         // artificial stress R, 6 symmetric components
   double *summed_density;      // sum_density() result before it replaces rho
+  // Per local atom: the operator sums gathered over the half list, one vector for each
+  // kind (dimension, fields, sums) the styles use.
+  template <int D>
+  using OperatorSumsOfDimension =
+      std::tuple<std::vector<dsph::ParticleSums<D, D, dsph::kIsphSums>>,
+                 std::vector<dsph::ParticleSums<D, D, dsph::kValueSums | dsph::kCorrectedSums>>,
+                 std::vector<dsph::ParticleSums<D, 1, dsph::kValueSums>>,
+                 std::vector<dsph::ParticleSums<D, 1, dsph::kValueSums | dsph::kCorrectedSums>>>;
+  decltype(std::tuple_cat(OperatorSumsOfDimension<2>(), OperatorSumsOfDimension<3>())) pair_sums;
   std::vector<int> candidates;
   std::vector<int> interface_atoms;    // local, for the summation volumes
 
@@ -83,7 +96,12 @@ class PairDSPH : public Pair {
   void destroy_work_arrays();
   void forward_volumes();
   int gather_candidates(int i);
-  void compute_summation_volumes(const dsph::CubicSplineKernel &kernel);
+  template <int D, unsigned Sums> void compute_in();
+  template <int D> void sum_density_in();
+  template <int D> void compute_summation_volumes(const dsph::CubicSplineKernel &kernel);
+  template <int D, int NF, unsigned Sums>
+  std::vector<dsph::ParticleSums<D, NF, Sums>> &
+  gather_pair_sums(const dsph::CubicSplineKernel &kernel, const double *field, int stride);
   void point_volume(int i);
   void point_state(int i);
   void read_materials(const std::string &file, const std::vector<std::string> &names);

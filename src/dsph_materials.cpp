@@ -200,14 +200,22 @@ double pressure(const Material& material, double rho, double specific_internal_e
   return p;
 }
 
-double sound_speed(const Material& material, double rho, double specific_internal_energy)
+void pressure_and_sound_speed(const Material& material, double rho, double specific_internal_energy, double& p,
+                              double& c)
 {
-  double p, dp_drho, dp_de;
+  double dp_drho, dp_de;
   eos_state(material, rho, specific_internal_energy, p, dp_drho, dp_de);
   // Along an isentrope de = (p / rho^2) drho (first law with no heat), so
   // c^2 = dp/drho|_s = dp/drho|_e + (p / rho^2) dp/de|_rho.
   const double c2 = dp_drho + p / (rho * rho) * dp_de;
-  return c2 > 0.0 ? std::sqrt(c2) : 0.0;
+  c = c2 > 0.0 ? std::sqrt(c2) : 0.0;
+}
+
+double sound_speed(const Material& material, double rho, double specific_internal_energy)
+{
+  double p, c;
+  pressure_and_sound_speed(material, rho, specific_internal_energy, p, c);
+  return c;
 }
 
 double temperature_from_energy(const Material& material, double specific_internal_energy)

@@ -101,6 +101,9 @@ double pressure(const Material& material, double rho, double specific_internal_e
 // The adiabatic sound speed sqrt(dp/drho|_s); same domain as pressure().  Never negative:
 // where the EOS gives dp/drho|_s < 0 (deep tension) it returns 0.
 double sound_speed(const Material& material, double rho, double specific_internal_energy);
+// Both from one evaluation of the EOS (what a pair style needs for every atom each step).
+void pressure_and_sound_speed(const Material& material, double rho, double specific_internal_energy, double& p,
+                              double& c);
 
 // Johnson-Cook flow stress at equivalent plastic strain eps_p, equivalent strain rate
 // `strain_rate` (same time unit as the file) and temperature T (ignored without thermal

@@ -15,11 +15,16 @@ namespace dsph {
 // Which sums a SetSums gathers (the count of particles always): the operators need only
 // some of them, and a pair loop pays for every one it gathers.
 enum SumSelection : unsigned {
-  kValueSums = 1,      // sum W V and sum f W V: values
-  kIsphSums = 2,       // sum f grad W V: the ISPH gradient
-  kCorrectedSums = 4,  // sum (f_j - f_i) grad W V and M: CSPM / DSPH gradients and degeneracy
-  kKeyPointSums = 8,   // sum grad W V: DSPH with one key point for the foreign domain
-  kAllSums = 15,
+  kWeightSum = 1,      // sum W V: CSPM's and DSPH's normalisation (and the number density)
+  kValueSums = 2,      // sum f W V: values
+  kIsphSums = 4,       // sum f grad W V: the ISPH gradient
+  kGradientSums = 8,   // sum (f_j - f_i) grad W V: CSPM and DSPH gradients
+  kMomentSums = 16,    // M = sum V grad W (x_j - x_i)^T: CSPM and DSPH, and their degeneracy
+  kKeyPointSums = 32,  // sum grad W V: DSPH with one key point for the foreign domain
+  kAllSums = 63,
+  // What the normalised operators (CSPM, DSPH x_k = x_j) need for a value or a gradient.
+  kCorrectedValueSums = kWeightSum | kValueSums | kMomentSums,
+  kCorrectedGradientSums = kWeightSum | kGradientSums | kMomentSums,
 };
 
 // An R x C sum where it is gathered, an empty matrix where it is not (less to zero and to
@@ -31,44 +36,43 @@ using SumMatrix = Eigen::Matrix<double, Gathered ? R : 0, Gathered ? C : 0>;
 // fields share every kernel value, so a velocity gradient costs one pass.
 template <int D, int NF, unsigned Sums = kAllSums>
 struct SetSums {
+  static constexpr bool kWeight = (Sums & kWeightSum) != 0;
   static constexpr bool kValue = (Sums & kValueSums) != 0;
   static constexpr bool kIsph = (Sums & kIsphSums) != 0;
-  static constexpr bool kCorrected = (Sums & kCorrectedSums) != 0;
+  static constexpr bool kGradient = (Sums & kGradientSums) != 0;
+  static constexpr bool kMoment = (Sums & kMomentSums) != 0;
   static constexpr bool kKeyPoint = (Sums & kKeyPointSums) != 0;
+  // Whether the pair terms need the kernel value, its gradient.
+  static constexpr bool kNeedsValue = kWeight || kValue;
+  static constexpr bool kNeedsGradient = kIsph || kGradient || kMoment || kKeyPoint;
   using Vec = Eigen::Matrix<double, D, 1>;
   using Fields = Eigen::Matrix<double, NF, 1>;
   int count = 0;
-  double w = 0.0;                                                     // sum W V
+  double w = 0.0;                                                     // sum W V (kWeightSum)
   SumMatrix<kValue, NF, 1> fw = SumMatrix<kValue, NF, 1>::Zero();     // sum f W V
   SumMatrix<kKeyPoint, D, 1> g = SumMatrix<kKeyPoint, D, 1>::Zero();  // sum grad W V
   // Column c: a gradient sum of field c.
-  SumMatrix<kIsph, D, NF> fg = SumMatrix<kIsph, D, NF>::Zero();              // sum f grad W V (ISPH)
-  SumMatrix<kCorrected, D, NF> dg = SumMatrix<kCorrected, D, NF>::Zero();    // sum (f_j - f_i) grad W V
-  SumMatrix<kCorrected, D, D> moment = SumMatrix<kCorrected, D, D>::Zero();  // M = sum V grad W (x_j - x_i)^T
+  SumMatrix<kIsph, D, NF> fg = SumMatrix<kIsph, D, NF>::Zero();          // sum f grad W V (ISPH)
+  SumMatrix<kGradient, D, NF> dg = SumMatrix<kGradient, D, NF>::Zero();  // sum (f_j - f_i) grad W V
+  SumMatrix<kMoment, D, D> moment = SumMatrix<kMoment, D, D>::Zero();    // M = sum V grad W (x_j - x_i)^T
 
   void add_self(double w0_volume, const Fields& fi)
   {
     ++count;
-    if constexpr (kValue) {
-      w += w0_volume;
-      fw += fi * w0_volume;
-    }
+    if constexpr (kWeight) w += w0_volume;
+    if constexpr (kValue) fw += fi * w0_volume;
   }
 
   // wv = W_ij V_j, gradv = grad_i W_ij V_j, xji = x_j - x_i.
   void add(double wv, const Vec& gradv, const Vec& xji, const Fields& fj, const Fields& fi)
   {
     ++count;
-    if constexpr (kValue) {
-      w += wv;
-      fw += fj * wv;
-    }
+    if constexpr (kWeight) w += wv;
+    if constexpr (kValue) fw += fj * wv;
     if constexpr (kKeyPoint) g += gradv;
     if constexpr (kIsph) fg += gradv * fj.transpose();
-    if constexpr (kCorrected) {
-      dg += gradv * (fj - fi).transpose();
-      moment += gradv * xji.transpose();
-    }
+    if constexpr (kGradient) dg += gradv * (fj - fi).transpose();
+    if constexpr (kMoment) moment += gradv * xji.transpose();
   }
 
   SetSums& operator+=(const SetSums& o)
@@ -129,47 +133,45 @@ struct FieldsResult {
 
 // CSPM over the sums `all`; the fallback (f_i, zero gradient) where M is degenerate.  The
 // moment matrix is at most 3 x 3, so its inverse is closed form (no LU of dynamic size).
+// Sums without the value (gradient) part leave f = f_i (a zero gradient): not asked for.
 template <int D, int NF, unsigned Sums>
 void cspm(const SetSums<D, NF, Sums>& all, const Eigen::Matrix<double, NF, 1>& fi, FieldsResult<D, NF>& out)
 {
-  static_assert(SetSums<D, NF, Sums>::kCorrected && SetSums<D, NF, Sums>::kValue,
-                "CSPM needs the value and corrected sums");
+  using Set = SetSums<D, NF, Sums>;
+  static_assert(Set::kWeight && Set::kMoment, "CSPM needs the weight and moment sums");
+  out.f = fi;
+  out.grad.setZero();
   if (all.w > 0.0 && is_solvable<D>(all.moment, all.count)) {
-    out.f = all.fw / all.w;
-    out.grad.noalias() = all.moment.inverse() * all.dg;
+    if constexpr (Set::kValue) out.f = all.fw / all.w;
+    if constexpr (Set::kGradient) out.grad.noalias() = all.moment.inverse() * all.dg;
   } else {
     out.fallback = true;
-    out.f = fi;
-    out.grad.setZero();
   }
 }
 
 // The operator at particle i from the sums over its own material (`same`, i's own term
 // included) and over the other materials (`foreign`), for every method with the key point
 // x_k = x_j.  For Method::adaptive this is the DSPH candidate only: the choice between it
-// and CSPM (approximate() does it) needs the neighbours again.  With sums that lack the
-// corrected part only Method::isph is available; with sums that lack the ISPH part, every
-// method but isph.
+// and CSPM (approximate() does it) needs the neighbours again.  Method::isph needs
+// kValueSums / kIsphSums, the others kCorrectedValueSums / kCorrectedGradientSums; a
+// value or gradient whose sums were not gathered is left at f_i / zero.
 template <int D, int NF, unsigned Sums>
 FieldsResult<D, NF> finish_operator(Method method, const SetSums<D, NF, Sums>& same,
                                     const SetSums<D, NF, Sums>& foreign, const Eigen::Matrix<double, NF, 1>& fi)
 {
+  using Set = SetSums<D, NF, Sums>;
   FieldsResult<D, NF> out;
   out.interface = foreign.count > 0;
-  SetSums<D, NF, Sums> all = same;
+  out.f = fi;
+  out.grad.setZero();
+  Set all = same;
   all += foreign;
   if (method == Method::isph) {
-    if constexpr (SetSums<D, NF, Sums>::kValue)
-      out.f = all.fw;
-    else
-      out.f = fi;  // value sums not gathered: the value is not asked for
-    if constexpr (SetSums<D, NF, Sums>::kIsph)
-      out.grad = all.fg;
-    else
-      out.grad.setZero();  // ISPH sums not gathered: the gradient is not asked for
+    if constexpr (Set::kValue) out.f = all.fw;
+    if constexpr (Set::kIsph) out.grad = all.fg;
     return out;
   }
-  if constexpr (SetSums<D, NF, Sums>::kCorrected) {
+  if constexpr (Set::kWeight && Set::kMoment) {
     // Away from an interface every DSPH variant, and adaptive, is CSPM.
     if (method == Method::cspm || !out.interface) {
       cspm<D, NF>(all, fi, out);
@@ -182,12 +184,10 @@ FieldsResult<D, NF> finish_operator(Method method, const SetSums<D, NF, Sums>& s
       return out;
     }
     // x_k = x_j: the foreign terms cancel, leaving CSPM over the same material.
-    out.f = same.fw / same.w;
-    out.grad.noalias() = same.moment.inverse() * same.dg;
+    if constexpr (Set::kValue) out.f = same.fw / same.w;
+    if constexpr (Set::kGradient) out.grad.noalias() = same.moment.inverse() * same.dg;
   } else {
-    out.f = fi;  // not reached: the caller asked for sums without the corrected part
-    out.grad.setZero();
-    out.fallback = true;
+    out.fallback = true;  // not reached: the caller gathered no sums for this method
   }
   return out;
 }
@@ -195,7 +195,8 @@ FieldsResult<D, NF> finish_operator(Method method, const SetSums<D, NF, Sums>& s
 // The sums one particle gathers, split by material.
 template <int D, int NF, unsigned Sums>
 struct ParticleSums {
-  SetSums<D, NF, Sums> same, foreign;
+  using Set = SetSums<D, NF, Sums>;
+  Set same, foreign;
 
   // Starts over with i's own term: w0_volume = W(0) V_i.
   void reset(double w0_volume, const Eigen::Matrix<double, NF, 1>& fi)

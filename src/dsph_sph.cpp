@@ -7,14 +7,6 @@
 
 namespace dsph {
 
-double monaghan_viscosity(double alpha, double beta, double h, double vij_dot_xij, double rsq, double mean_sound_speed,
-                          double mean_density)
-{
-  if (vij_dot_xij >= 0.0) return 0.0;
-  const double mu = h * vij_dot_xij / (rsq + 0.01 * h * h);
-  return (-alpha * mean_sound_speed * mu + beta * mu * mu) / mean_density;
-}
-
 Eigen::Matrix3d artificial_stress(const Eigen::Matrix3d& sigma_over_rho2, double epsilon, int dim)
 {
   Eigen::Matrix3d R = Eigen::Matrix3d::Zero();

@@ -62,8 +62,14 @@ inline Eigen::Matrix3d cauchy_stress(double pressure, const Eigen::Matrix3d& dev
 // otherwise:  Pi = (-alpha c mu + beta mu^2) / rho,  mu = h v_ij.x_ij / (r^2 + 0.01 h^2),
 // with c and rho the pair means.  `h` is the length in mu; the LAMMPS SPH styles use their
 // cutoff (the kernel support) there, and so does pair dsph, so that alpha means the same.
-double monaghan_viscosity(double alpha, double beta, double h, double vij_dot_xij, double rsq, double mean_sound_speed,
-                          double mean_density);
+// Inline: it is evaluated for every particle pair.
+inline double monaghan_viscosity(double alpha, double beta, double h, double vij_dot_xij, double rsq,
+                                 double mean_sound_speed, double mean_density)
+{
+  if (vij_dot_xij >= 0.0) return 0.0;
+  const double mu = h * vij_dot_xij / (rsq + 0.01 * h * h);
+  return (-alpha * mean_sound_speed * mu + beta * mu * mu) / mean_density;
+}
 
 // Monaghan's (2000) artificial stress R_i for the stress-over-density-squared tensor
 // sigma_i / rho_i^2: in the principal frame R_aa = -epsilon sigma_aa / rho^2 where that

@@ -50,8 +50,8 @@ PairDSPH::PairDSPH(LAMMPS *lmp) :
     jump_threshold(dsph::kDefaultJumpThreshold), summation(false), stress_product(false),
     pressure_only(false), viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0),
     xsph_epsilon(0.0), fix(nullptr), half_list(nullptr), nmax(0), material(nullptr),
-    volume(nullptr), pressure(nullptr), sound_speed(nullptr), stress_over_rho(nullptr),
-    artificial(nullptr), summed_density(nullptr)
+    volume(nullptr), pressure(nullptr), sound_speed(nullptr), inverse_density(nullptr),
+    stress_over_rho(nullptr), artificial(nullptr), summed_density(nullptr)
 {
   restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
   one_coeff = 1;
@@ -313,6 +313,7 @@ void PairDSPH::destroy_work_arrays()
   memory->destroy(volume);
   memory->destroy(pressure);
   memory->destroy(sound_speed);
+  memory->destroy(inverse_density);
   memory->destroy(stress_over_rho);
   memory->destroy(artificial);
   memory->destroy(summed_density);
@@ -329,6 +330,7 @@ void PairDSPH::grow_work_arrays()
   memory->create(volume, nmax, "dsph:volume");
   memory->create(pressure, nmax, "dsph:pressure");
   memory->create(sound_speed, nmax, "dsph:sound_speed");
+  memory->create(inverse_density, nmax, "dsph:inverse_density");
   memory->create(stress_over_rho, nmax, 6, "dsph:stress_over_rho");
   memory->create(artificial, nmax, 6, "dsph:artificial");
   memory->create(summed_density, nmax, "dsph:summed_density");
@@ -350,6 +352,7 @@ void PairDSPH::point_volume(int i)
         atom->tag[i], rho, update->ntimestep);
   material[i] = type_material[itype];
   volume[i] = atom->mass[itype] / rho;
+  inverse_density[i] = 1.0 / rho;
 }
 
 /* ----------------------------------------------------------------------
@@ -365,8 +368,7 @@ void PairDSPH::point_state(int i)
   const double rho = atom->rho[i];
   const double specific_energy = atom->esph[i] / atom->mass[itype];
   try {
-    pressure[i] = dsph::pressure(mat, rho, specific_energy);
-    sound_speed[i] = dsph::sound_speed(mat, rho, specific_energy);
+    dsph::pressure_and_sound_speed(mat, rho, specific_energy, pressure[i], sound_speed[i]);
   } catch (const std::domain_error &e) {
     error->one(FLERR, "Pair style dsph: atom {} (material {}) at step {}: {}", atom->tag[i],
                mat.name, update->ntimestep, e.what());
@@ -424,8 +426,7 @@ template <int D> void PairDSPH::sum_density_in()
 
   compute_summation_volumes<D>(kernel);
   for (int i = 0; i < nall; ++i) summed_density[i] = mass[type[i]] / volume[i];
-  auto &sums =
-      gather_pair_sums<D, 1, dsph::kValueSums | dsph::kCorrectedSums>(kernel, summed_density, 1);
+  auto &sums = gather_pair_sums<D, 1, dsph::kCorrectedValueSums>(kernel, summed_density, 1);
   const dsph::ParticleView view{atom->x[0], volume, material, summed_density};
   for (int ii = 0; ii < half_list->inum; ++ii) {
     const int i = half_list->ilist[ii];
@@ -479,10 +480,13 @@ PairDSPH::gather_pair_sums(const dsph::CubicSplineKernel &kernel, const double *
       const double rsq = xij.squaredNorm();
       if (rsq >= cutoff_squared) continue;
       const double r = std::sqrt(rsq);
-      const Vec grad_i = r > 0.0 ? Vec((kernel.derivative(r) / r) * xij) : Vec(Vec::Zero());
+      Vec grad_i = Vec::Zero();
+      if constexpr (Sum::Set::kNeedsGradient)
+        if (r > 0.0) grad_i = (kernel.derivative(r) / r) * xij;
+      const double w = Sum::Set::kNeedsValue ? kernel.value(r) : 0.0;
       dsph::add_pair<D, NF, Sums>(sums[i], j < nlocal ? &sums[j] : nullptr,
-                                  material[i] == material[j], kernel.value(r), grad_i, xij,
-                                  volume[i], volume[j], fi, fields_of(j));
+                                  material[i] == material[j], w, grad_i, xij, volume[i], volume[j],
+                                  fi, fields_of(j));
     }
   }
   return sums;
@@ -509,7 +513,7 @@ template <int D> void PairDSPH::compute_summation_volumes(const dsph::CubicSplin
   // f = 1 with unit volumes.  With last step's m / rho instead, the normalised sums would
   // ignore compression altogether, and a continuity density filtered by them every step
   // drifts (measured in the shock tube).  The same pass finds the interface atoms.
-  const auto &number_density = gather_pair_sums<D, 1, dsph::kValueSums>(kernel, summed_density, 1);
+  const auto &number_density = gather_pair_sums<D, 1, dsph::kWeightSum>(kernel, summed_density, 1);
   interface_atoms.clear();
   for (int ii = 0; ii < half_list->inum; ++ii) {
     const int i = half_list->ilist[ii];
@@ -574,12 +578,12 @@ void PairDSPH::compute(int eflag, int vflag)
     if (isph)
       compute_in<2, dsph::kIsphSums>();
     else
-      compute_in<2, dsph::kValueSums | dsph::kCorrectedSums>();
+      compute_in<2, dsph::kCorrectedGradientSums>();
   } else {
     if (isph)
       compute_in<3, dsph::kIsphSums>();
     else
-      compute_in<3, dsph::kValueSums | dsph::kCorrectedSums>();
+      compute_in<3, dsph::kCorrectedGradientSums>();
   }
 }
 
@@ -640,8 +644,7 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
       const bool j_local = j < nlocal;
       const double r = std::sqrt(rsq);
       const double dw_over_r = r > 0.0 ? kernel.derivative(r) / r : 0.0;
-      const double w =
-          (Sums & dsph::kValueSums) != 0 || xsph || artificial_stress ? kernel.value(r) : 0.0;
+      const double w = Sum::Set::kNeedsValue || xsph || artificial_stress ? kernel.value(r) : 0.0;
       const VecD xij_d = xij.template head<D>();
       dsph::add_pair<D, D, Sums>(sums[i], j_local ? &sums[j] : nullptr, material[i] == material[j],
                                  w, VecD(dw_over_r * xij_d), xij_d, volume[i], volume[j], vi,
@@ -662,13 +665,16 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
         // as the tensor path below, without the 3x3 work).
         const double si = stress_over_rho[i][0], sj = stress_over_rho[j][0];
         const double diagonal =
-            (stress_product ? si / rho[j] + sj / rho[i] : si / rho[i] + sj / rho[j]) - viscosity;
+            (stress_product ? si * inverse_density[j] + sj * inverse_density[i]
+                            : si * inverse_density[i] + sj * inverse_density[j]) -
+            viscosity;
         force = (mi * mj) * (diagonal * grad_w);
       } else {
         // squared: sigma_i/rho_i^2 + sigma_j/rho_j^2; product: (sigma_i + sigma_j)/(rho_i rho_j).
         const Eigen::Matrix3d Sj = dsph::symmetric_from_voigt(stress_over_rho[j]);
-        Eigen::Matrix3d pair_tensor = stress_product ? Eigen::Matrix3d(Si / rho[j] + Sj / rho[i])
-                                                     : Eigen::Matrix3d(Si / rho[i] + Sj / rho[j]);
+        Eigen::Matrix3d pair_tensor =
+            stress_product ? Eigen::Matrix3d(Si * inverse_density[j] + Sj * inverse_density[i])
+                           : Eigen::Matrix3d(Si * inverse_density[i] + Sj * inverse_density[j]);
         if (artificial_stress) {
           // f = W(r) / W(mean spacing), the spacing from the particle volumes.
           const double spacing = 0.5 * (spacing_of(volume[i], D) + spacing_of(volume[j], D));
@@ -790,5 +796,11 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
 
 double PairDSPH::memory_usage()
 {
-  return static_cast<double>(nmax) * (sizeof(int) + 16 * sizeof(double));
+  double bytes = static_cast<double>(nmax) * (sizeof(int) + 17 * sizeof(double));
+  std::apply(
+      [&](const auto &...sums) {
+        ((bytes += static_cast<double>(sums.capacity()) * sizeof(sums[0])), ...);
+      },
+      pair_sums);
+  return bytes;
 }

@@ -77,6 +77,7 @@ class PairDSPH : public Pair {
   double *volume;              // m / rho
   double *pressure;            // from the EOS
   double *sound_speed;         // from the EOS
+  double *inverse_density;     // 1 / rho: the pair terms multiply instead of dividing
   double **stress_over_rho;    // sigma / rho, 6 symmetric components
   double **artificial;         // artificial stress R, 6 symmetric components
   double *summed_density;      // sum_density() result before it replaces rho
@@ -85,9 +86,10 @@ class PairDSPH : public Pair {
   template <int D>
   using OperatorSumsOfDimension =
       std::tuple<std::vector<dsph::ParticleSums<D, D, dsph::kIsphSums>>,
-                 std::vector<dsph::ParticleSums<D, D, dsph::kValueSums | dsph::kCorrectedSums>>,
+                 std::vector<dsph::ParticleSums<D, D, dsph::kCorrectedGradientSums>>,
                  std::vector<dsph::ParticleSums<D, 1, dsph::kValueSums>>,
-                 std::vector<dsph::ParticleSums<D, 1, dsph::kValueSums | dsph::kCorrectedSums>>>;
+                 std::vector<dsph::ParticleSums<D, 1, dsph::kWeightSum>>,
+                 std::vector<dsph::ParticleSums<D, 1, dsph::kCorrectedValueSums>>>;
   decltype(std::tuple_cat(OperatorSumsOfDimension<2>(), OperatorSumsOfDimension<3>())) pair_sums;
   std::vector<int> candidates;
   std::vector<int> interface_atoms;    // local, for the summation volumes

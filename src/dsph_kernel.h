@@ -25,6 +25,21 @@ class CubicSplineKernel {
     }
     return 0.0;
   }
+  // W(r) and dW/dr together (one branch on q for both).
+  void value_and_derivative(double r, double& w, double& dw_dr) const
+  {
+    const double q = r * inv_h_;
+    if (q < 1.0) {
+      w = norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+      dw_dr = norm_ * inv_h_ * (-3.0 * q + 2.25 * q * q);
+    } else if (q < 2.0) {
+      const double t = 2.0 - q;
+      w = norm_ * 0.25 * t * t * t;
+      dw_dr = -norm_ * inv_h_ * 0.75 * t * t;
+    } else {
+      w = dw_dr = 0.0;
+    }
+  }
   // dW/dr; zero for r >= 2h and at r = 0.
   double derivative(double r) const
   {

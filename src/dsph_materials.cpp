@@ -53,6 +53,23 @@ void hugoniot(const EquationOfState& eos, double rho0, double eta, double& p_h, 
   dp_h_deta = k0 * (1.0 + eos.s * eta) / (denom * denom * denom);
 }
 
+// x^gamma.  By repeated squaring where gamma is a whole number from 1 to 16 (Tait's usual 7:
+// every atom evaluates it every step), which agrees with pow to a few ulp.
+double power(double x, double gamma)
+{
+  if (gamma >= 1.0 && gamma <= 16.0 && gamma == std::floor(gamma)) {
+    int n = static_cast<int>(gamma);
+    double result = 1.0, base = x;
+    while (n > 0) {
+      if (n & 1) result *= base;
+      base *= base;
+      n >>= 1;
+    }
+    return result;
+  }
+  return std::pow(x, gamma);
+}
+
 // p and the two partial derivatives that the adiabatic sound speed needs.
 void eos_state(const Material& m, double rho, double e, double& p, double& dp_drho, double& dp_de)
 {
@@ -65,7 +82,7 @@ void eos_state(const Material& m, double rho, double e, double& p, double& dp_dr
       // free-surface-less fluid from going into tension); it does not change the stiffness.
       const double ratio = rho / m.rho0;
       const double b = m.tait_B();
-      const double pw = std::pow(ratio, eos.gamma);
+      const double pw = power(ratio, eos.gamma);
       p = b * (pw - 1.0) + eos.background_pressure;
       dp_drho = b * eos.gamma * pw / rho;  // = c0^2 (rho/rho0)^(gamma-1)
       dp_de = 0.0;

@@ -49,9 +49,10 @@ PairDSPH::PairDSPH(LAMMPS *lmp) :
     Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph),
     jump_threshold(dsph::kDefaultJumpThreshold), summation(false), stress_product(false),
     pressure_only(false), viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0),
-    xsph_epsilon(0.0), fix(nullptr), half_list(nullptr), nmax(0), material(nullptr),
-    volume(nullptr), pressure(nullptr), sound_speed(nullptr), inverse_density(nullptr),
-    stress_over_rho(nullptr), artificial(nullptr), summed_density(nullptr)
+    xsph_epsilon(0.0), fix(nullptr), half_list(nullptr), pair_count(0), pair_terms_current(false),
+    pair_terms_step(-1), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
+    sound_speed(nullptr), inverse_density(nullptr), stress_over_rho(nullptr), artificial(nullptr),
+    summed_density(nullptr)
 {
   restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
   one_coeff = 1;
@@ -373,16 +374,65 @@ void PairDSPH::point_state(int i)
     error->one(FLERR, "Pair style dsph: atom {} (material {}) at step {}: {}", atom->tag[i],
                mat.name, update->ntimestep, e.what());
   }
+  if (pressure_only) {
+    // sigma = -p I: the pair terms read only the first diagonal component.
+    stress_over_rho[i][0] = -pressure[i] * inverse_density[i];
+    return;
+  }
   const Eigen::Matrix3d sigma_over_rho =
       dsph::cauchy_stress(pressure[i],
-                          dsph::symmetric_from_voigt(fix->state[i] + FixDSPH::STRESS)) /
-      rho;
+                          dsph::symmetric_from_voigt(fix->state[i] + FixDSPH::STRESS)) *
+      inverse_density[i];
   dsph::symmetric_to_voigt(sigma_over_rho, stress_over_rho[i]);
-  const Eigen::Matrix3d sigma_over_rho2 = sigma_over_rho / rho;
   if (artificial_stress_epsilon > 0.0)
-    dsph::symmetric_to_voigt(
-        dsph::artificial_stress(sigma_over_rho2, artificial_stress_epsilon, domain->dimension),
-        artificial[i]);
+    dsph::symmetric_to_voigt(dsph::artificial_stress(sigma_over_rho * inverse_density[i],
+                                                     artificial_stress_epsilon, domain->dimension),
+                             artificial[i]);
+}
+
+/* ----------------------------------------------------------------------
+   The pairs of the half list inside the cutoff with their kernel terms, for every pass over
+   the pairs in this step: sum_density() builds them (fix dsph's pre_force) and compute()
+   uses them (positions do not move in between), or compute() builds them itself.
+------------------------------------------------------------------------- */
+
+void PairDSPH::build_pair_terms()
+{
+  const dsph::CubicSplineKernel kernel(domain->dimension, smoothing_length());
+  double **x = atom->x;
+  const double cutoff_squared = cutoff * cutoff;
+  // Room for every pair of the list (those beyond the cutoff are dropped), so the loop
+  // writes without a capacity check.
+  std::size_t listed = 0;
+  for (int ii = 0; ii < half_list->inum; ++ii) listed += half_list->numneigh[half_list->ilist[ii]];
+  if (pair_terms.size() < listed) pair_terms.resize(listed);
+  std::size_t count = 0;
+  for (int ii = 0; ii < half_list->inum; ++ii) {
+    const int i = half_list->ilist[ii];
+    const int *jlist = half_list->firstneigh[i];
+    const int jnum = half_list->numneigh[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    for (int n = 0; n < jnum; ++n) {
+      const int j = jlist[n] & NEIGHMASK;
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutoff_squared) continue;
+      const double r = std::sqrt(rsq);
+      PairTerm &pair = pair_terms[count++];
+      pair.i = i;
+      pair.j = j;
+      pair.xij[0] = dx;
+      pair.xij[1] = dy;
+      pair.xij[2] = dz;
+      double dw_dr;
+      kernel.value_and_derivative(r, pair.w, dw_dr);
+      // grad_i W_ij = (dW/dr / r) x_ij; coincident particles have none.
+      pair.dw_over_r = r > 0.0 ? dw_dr / r : 0.0;
+    }
+  }
+  pair_count = count;
+  pair_terms_current = true;
+  pair_terms_step = update->ntimestep;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -391,6 +441,7 @@ void PairDSPH::sum_density()
 {
   if (!summation) return;
   grow_work_arrays();
+  build_pair_terms();
   if (domain->dimension == 2)
     sum_density_in<2>();
   else
@@ -466,28 +517,15 @@ PairDSPH::gather_pair_sums(const dsph::CubicSplineKernel &kernel, const double *
   const double w0 = kernel.value(0.0);
   for (int i = 0; i < nlocal; ++i) sums[i].reset(w0 * volume[i], fields_of(i));
 
-  double **x = atom->x;
-  const double cutoff_squared = cutoff * cutoff;
-  for (int ii = 0; ii < half_list->inum; ++ii) {
-    const int i = half_list->ilist[ii];
-    const Fields fi = fields_of(i);
-    const int *jlist = half_list->firstneigh[i];
-    const int jnum = half_list->numneigh[i];
-    for (int n = 0; n < jnum; ++n) {
-      const int j = jlist[n] & NEIGHMASK;
-      Vec xij;
-      for (int a = 0; a < D; ++a) xij(a) = x[i][a] - x[j][a];
-      const double rsq = xij.squaredNorm();
-      if (rsq >= cutoff_squared) continue;
-      const double r = std::sqrt(rsq);
-      Vec grad_i = Vec::Zero();
-      if constexpr (Sum::Set::kNeedsGradient)
-        if (r > 0.0) grad_i = (kernel.derivative(r) / r) * xij;
-      const double w = Sum::Set::kNeedsValue ? kernel.value(r) : 0.0;
-      dsph::add_pair<D, NF, Sums>(sums[i], j < nlocal ? &sums[j] : nullptr,
-                                  material[i] == material[j], w, grad_i, xij, volume[i], volume[j],
-                                  fi, fields_of(j));
-    }
+  for (std::size_t p = 0; p < pair_count; ++p) {
+    const PairTerm &pair = pair_terms[p];
+    const int i = pair.i, j = pair.j;
+    const Vec xij = Eigen::Map<const Eigen::Vector3d>(pair.xij).template head<D>();
+    Vec grad_i = Vec::Zero();
+    if constexpr (Sum::Set::kNeedsGradient) grad_i = pair.dw_over_r * xij;
+    dsph::add_pair<D, NF, Sums>(sums[i], j < nlocal ? &sums[j] : nullptr,
+                                material[i] == material[j], pair.w, grad_i, xij, volume[i],
+                                volume[j], fields_of(i), fields_of(j));
   }
   return sums;
 }
@@ -570,6 +608,7 @@ void PairDSPH::compute(int eflag, int vflag)
 
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; ++i) point_state(i);
+  if (!pair_terms_current || pair_terms_step != update->ntimestep) build_pair_terms();
 
   // ISPH's velocity gradient needs only its own sums; the normalised operators need the
   // corrected ones.
@@ -610,7 +649,6 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
   const int nlocal = atom->nlocal;
   const double h = smoothing_length();
   const dsph::CubicSplineKernel kernel(D, h);
-  const double cutoff_squared = cutoff * cutoff;
   const bool xsph = xsph_epsilon > 0.0;
   const bool artificial_stress = artificial_stress_epsilon > 0.0;
 
@@ -626,88 +664,77 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
     xsph_i[0] = xsph_i[1] = xsph_i[2] = 0.0;
   }
 
-  for (int ii = 0; ii < half_list->inum; ++ii) {
-    const int i = half_list->ilist[ii];
-    const double mi = mass[type[i]];
-    const VecD vi = velocity_of(i);
-    const Eigen::Matrix3d Si =
-        pressure_only ? Eigen::Matrix3d::Zero() : dsph::symmetric_from_voigt(stress_over_rho[i]);
-    const Eigen::Matrix3d Ri =
-        artificial_stress ? dsph::symmetric_from_voigt(artificial[i]) : Eigen::Matrix3d::Zero();
-    const int *jlist = half_list->firstneigh[i];
-    const int jnum = half_list->numneigh[i];
-    for (int n = 0; n < jnum; ++n) {
-      const int j = jlist[n] & NEIGHMASK;
-      const Eigen::Vector3d xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
-      const double rsq = xij.squaredNorm();
-      if (rsq >= cutoff_squared) continue;
-      const bool j_local = j < nlocal;
-      const double r = std::sqrt(rsq);
-      const double dw_over_r = r > 0.0 ? kernel.derivative(r) / r : 0.0;
-      const double w = Sum::Set::kNeedsValue || xsph || artificial_stress ? kernel.value(r) : 0.0;
-      const VecD xij_d = xij.template head<D>();
-      dsph::add_pair<D, D, Sums>(sums[i], j_local ? &sums[j] : nullptr, material[i] == material[j],
-                                 w, VecD(dw_over_r * xij_d), xij_d, volume[i], volume[j], vi,
-                                 velocity_of(j));
-      // Coincident particles exert no force on each other.
-      if (rsq == 0.0) continue;
+  // Only the in-plane block of a stress acts in 2D (grad W has no z component).
+  using MatD = Eigen::Matrix<double, D, D>;
+  const auto block_of = [](const double *voigt) {
+    return MatD(dsph::symmetric_from_voigt(voigt).template topLeftCorner<D, D>());
+  };
+  for (std::size_t p = 0; p < pair_count; ++p) {
+    const PairTerm &pair = pair_terms[p];
+    const int i = pair.i, j = pair.j;
+    const bool j_local = j < nlocal;
+    const VecD xij = Eigen::Map<const Eigen::Vector3d>(pair.xij).template head<D>();
+    const VecD grad_w = pair.dw_over_r * xij;
+    const VecD vi = velocity_of(i), vj = velocity_of(j);
+    dsph::add_pair<D, D, Sums>(sums[i], j_local ? &sums[j] : nullptr, material[i] == material[j],
+                               pair.w, grad_w, xij, volume[i], volume[j], vi, vj);
+    // Coincident particles exert no force on each other.
+    if (pair.dw_over_r == 0.0) continue;
 
-      const double mj = mass[type[j]];
-      const Eigen::Vector3d grad_w = dw_over_r * xij;
-      const Eigen::Vector3d vij(vest[i][0] - vest[j][0], vest[i][1] - vest[j][1],
-                                vest[i][2] - vest[j][2]);
-      const double viscosity = dsph::monaghan_viscosity(
-          viscosity_alpha, viscosity_beta, cutoff, vij.dot(xij), rsq,
-          0.5 * (sound_speed[i] + sound_speed[j]), 0.5 * (rho[i] + rho[j]));
-      Eigen::Vector3d force;
-      if (pressure_only) {
-        // sigma = -p I on both sides: the pair tensor is a multiple of I (the same numbers
-        // as the tensor path below, without the 3x3 work).
-        const double si = stress_over_rho[i][0], sj = stress_over_rho[j][0];
-        const double diagonal =
-            (stress_product ? si * inverse_density[j] + sj * inverse_density[i]
-                            : si * inverse_density[i] + sj * inverse_density[j]) -
-            viscosity;
-        force = (mi * mj) * (diagonal * grad_w);
-      } else {
-        // squared: sigma_i/rho_i^2 + sigma_j/rho_j^2; product: (sigma_i + sigma_j)/(rho_i rho_j).
-        const Eigen::Matrix3d Sj = dsph::symmetric_from_voigt(stress_over_rho[j]);
-        Eigen::Matrix3d pair_tensor =
-            stress_product ? Eigen::Matrix3d(Si * inverse_density[j] + Sj * inverse_density[i])
-                           : Eigen::Matrix3d(Si * inverse_density[i] + Sj * inverse_density[j]);
-        if (artificial_stress) {
-          // f = W(r) / W(mean spacing), the spacing from the particle volumes.
-          const double spacing = 0.5 * (spacing_of(volume[i], D) + spacing_of(volume[j], D));
-          const double ratio = w / kernel.value(spacing);
-          pair_tensor +=
-              (Ri + dsph::symmetric_from_voigt(artificial[j])) * (ratio * ratio * ratio * ratio);
-        }
-        pair_tensor.diagonal().array() -= viscosity;
-        force = (mi * mj) * (pair_tensor * grad_w);
+    const double mi = mass[type[i]], mj = mass[type[j]];
+    const VecD vij = vi - vj;
+    const double viscosity = dsph::monaghan_viscosity(
+        viscosity_alpha, viscosity_beta, cutoff, vij.dot(xij), xij.squaredNorm(),
+        0.5 * (sound_speed[i] + sound_speed[j]), 0.5 * (rho[i] + rho[j]));
+    VecD force;
+    if (pressure_only) {
+      // sigma = -p I on both sides: the pair tensor is a multiple of I (the same numbers
+      // as the tensor path below, without the d x d work).
+      const double si = stress_over_rho[i][0], sj = stress_over_rho[j][0];
+      const double diagonal = (stress_product ? si * inverse_density[j] + sj * inverse_density[i]
+                                              : si * inverse_density[i] + sj * inverse_density[j]) -
+                              viscosity;
+      force = (mi * mj * diagonal) * grad_w;
+    } else {
+      // squared: sigma_i/rho_i^2 + sigma_j/rho_j^2; product: (sigma_i + sigma_j)/(rho_i rho_j).
+      const MatD Si = block_of(stress_over_rho[i]), Sj = block_of(stress_over_rho[j]);
+      MatD pair_tensor = stress_product ? MatD(Si * inverse_density[j] + Sj * inverse_density[i])
+                                        : MatD(Si * inverse_density[i] + Sj * inverse_density[j]);
+      if (artificial_stress) {
+        // f = W(r) / W(mean spacing), the spacing from the particle volumes.
+        const double spacing = 0.5 * (spacing_of(volume[i], D) + spacing_of(volume[j], D));
+        const double ratio = pair.w / kernel.value(spacing);
+        pair_tensor +=
+            (block_of(artificial[i]) + block_of(artificial[j])) * (ratio * ratio * ratio * ratio);
       }
-      // The pair tensor is symmetric in i and j and grad W antisymmetric: j gets -force,
-      // and the same energy rate.
-      const double energy_rate = 0.5 * force.dot(vij);
-      for (int a = 0; a < 3; ++a) f[i][a] += force(a);
-      desph[i] -= energy_rate;
+      pair_tensor.diagonal().array() -= viscosity;
+      force = (mi * mj) * (pair_tensor * grad_w);
+    }
+    // The pair tensor is symmetric in i and j and grad W antisymmetric: j gets -force,
+    // and the same energy rate.
+    const double energy_rate = 0.5 * force.dot(vij);
+    for (int a = 0; a < D; ++a) f[i][a] += force(a);
+    desph[i] -= energy_rate;
+    if (j_local) {
+      for (int a = 0; a < D; ++a) f[j][a] -= force(a);
+      desph[j] -= energy_rate;
+    }
+    if (xsph) {
+      const double weight = pair.w / (0.5 * (rho[i] + rho[j]));
+      double *xsph_i = fix->state[i] + FixDSPH::XSPH;
+      for (int a = 0; a < D; ++a) xsph_i[a] -= (mj * weight) * vij(a);
       if (j_local) {
-        for (int a = 0; a < 3; ++a) f[j][a] -= force(a);
-        desph[j] -= energy_rate;
+        double *xsph_j = fix->state[j] + FixDSPH::XSPH;
+        for (int a = 0; a < D; ++a) xsph_j[a] += (mi * weight) * vij(a);
       }
-      if (xsph) {
-        const double weight = w / (0.5 * (rho[i] + rho[j]));
-        double *xsph_i = fix->state[i] + FixDSPH::XSPH;
-        for (int a = 0; a < 3; ++a) xsph_i[a] -= (mj * weight) * vij(a);
-        if (j_local) {
-          double *xsph_j = fix->state[j] + FixDSPH::XSPH;
-          for (int a = 0; a < 3; ++a) xsph_j[a] += (mi * weight) * vij(a);
-        }
-      }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, force(0), force(1), force(2), xij(0), xij(1),
-                     xij(2));
+    }
+    if (evflag) {
+      const double fz = D == 3 ? force(D - 1) : 0.0;
+      ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, force(0), force(1), fz, pair.xij[0], pair.xij[1],
+                   pair.xij[2]);
     }
   }
+  pair_terms_current = false;    // positions move before the next use
 
   // Velocity gradient by the interface operator: strain rate, spin and density rate.
   int interfaces = 0, fallbacks = 0;
@@ -802,5 +829,6 @@ double PairDSPH::memory_usage()
         ((bytes += static_cast<double>(sums.capacity()) * sizeof(sums[0])), ...);
       },
       pair_sums);
+  bytes += static_cast<double>(pair_terms.capacity()) * sizeof(PairTerm);
   return bytes;
 }

@@ -68,6 +68,17 @@ class PairDSPH : public Pair {
   FixDSPH *fix;
   enum { FULL_LIST, HALF_LIST };
   class NeighList *half_list;    // newton off, built from the full list (`list`)
+  // A pair of the half list inside the cutoff, with its kernel terms: W(r), (dW/dr) / r
+  // and x_i - x_j, evaluated once per step for every pass over the pairs.
+  struct PairTerm {
+    int i, j;
+    double w, dw_over_r;
+    double xij[3];
+  };
+  std::vector<PairTerm> pair_terms;    // the first pair_count entries are this step's
+  std::size_t pair_count;
+  bool pair_terms_current;    // built from this step's positions and not yet used by compute
+  bigint pair_terms_step;     // the step they were built in
   // What a forward communication carries: the state ghosts need for the forces (rho, vest,
   // deviatoric stress) or, inside sum_density(), the volumes.
   enum class CommStage { STATE, VOLUME };
@@ -98,6 +109,7 @@ class PairDSPH : public Pair {
   void destroy_work_arrays();
   void forward_volumes();
   int gather_candidates(int i);
+  void build_pair_terms();
   template <int D, unsigned Sums> void compute_in();
   template <int D> void sum_density_in();
   template <int D> void compute_summation_volumes(const dsph::CubicSplineKernel &kernel);

@@ -158,6 +158,23 @@ TEST(Kernel, ValueAndDerivativeAreContinuousAtKnots)
   }
 }
 
+// The pair styles take both from one call: bitwise the separate ones, on both branches,
+// at the knots and beyond the support.
+TEST(Kernel, ValueAndDerivativeTogetherEqualTheSeparateCalls)
+{
+  for (int dim = 1; dim <= 3; ++dim) {
+    const double h = 0.9;
+    const dsph::CubicSplineKernel kernel(dim, h);
+    for (double q : {0.0, 0.3, 0.999, 1.0, 1.5, 1.999, 2.0, 2.5}) {
+      const double r = q * h;
+      double w = -1.0, dw = -1.0;
+      kernel.value_and_derivative(r, w, dw);
+      EXPECT_EQ(w, kernel.value(r)) << "dim " << dim << " q " << q;
+      EXPECT_EQ(dw, kernel.derivative(r)) << "dim " << dim << " q " << q;
+    }
+  }
+}
+
 TEST(Kernel, DerivativeMatchesFiniteDifferenceOfValue)
 {
   for (int dim = 1; dim <= 3; ++dim) {

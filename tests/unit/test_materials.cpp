@@ -88,6 +88,27 @@ TEST(MaterialEos, TaitBackgroundPressureAndSoundSpeed)
   EXPECT_DOUBLE_EQ(m.reference_sound_speed(), 10.0);
 }
 
+// Whole exponents take repeated products instead of pow: the same pressure to a few ulp,
+// for exponents from 1 to 16 and a fractional one (which keeps pow); and pressure and
+// sound speed from one evaluation equal the separate calls.
+TEST(MaterialEos, TaitWholeAndFractionalExponentsMatchPow)
+{
+  for (const char* gamma : {"1", "2", "7", "11", "16", "7.5"}) {
+    const Material m =
+        parse_one(std::string("units si\nmaterial w\n density 1000\n eos tait\n sound_speed 10\n gamma ") + gamma +
+                  "\n strength none\n");
+    for (double rho : {700.0, 999.0, 1000.0, 1013.7, 1300.0}) {
+      const double expected = m.tait_B() * (std::pow(rho / 1000.0, m.eos.gamma) - 1.0);
+      EXPECT_NEAR(dsph::pressure(m, rho, 0.0), expected, 1e-14 * m.tait_B() * std::pow(rho / 1000.0, m.eos.gamma))
+          << "gamma " << gamma << " rho " << rho;
+      double p = 0.0, c = 0.0;
+      dsph::pressure_and_sound_speed(m, rho, 0.0, p, c);
+      EXPECT_EQ(p, dsph::pressure(m, rho, 0.0));
+      EXPECT_EQ(c, dsph::sound_speed(m, rho, 0.0));
+    }
+  }
+}
+
 TEST(MaterialEos, IdealGasPressureAndAdiabaticSoundSpeed)
 {
   const Material m = parse_one("units lj\nmaterial gas\n density 1\n eos ideal_gas\n gamma 1.4\n strength none\n");

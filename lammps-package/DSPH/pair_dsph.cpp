@@ -398,6 +398,17 @@ void PairDSPH::point_state(int i)
 
 void PairDSPH::build_pair_terms()
 {
+  build_pair_terms([](int, int, double, double) {
+  });
+}
+
+/* ----------------------------------------------------------------------
+   The same, handing each pair to visit(i, j, W, (dW/dr) / r) as it is found: the first
+   pass of a step gathers its sums without reading the pairs back.
+------------------------------------------------------------------------- */
+
+template <class Visit> void PairDSPH::build_pair_terms(Visit &&visit)
+{
   const dsph::CubicSplineKernel kernel(domain->dimension, smoothing_length());
   double **x = atom->x;
   const double cutoff_squared = cutoff * cutoff;
@@ -421,13 +432,11 @@ void PairDSPH::build_pair_terms()
       PairTerm &pair = pair_terms[count++];
       pair.i = i;
       pair.j = j;
-      pair.xij[0] = dx;
-      pair.xij[1] = dy;
-      pair.xij[2] = dz;
       double dw_dr;
       kernel.value_and_derivative(r, pair.w, dw_dr);
       // grad_i W_ij = (dW/dr / r) x_ij; coincident particles have none.
       pair.dw_over_r = r > 0.0 ? dw_dr / r : 0.0;
+      visit(i, j, pair.w, pair.dw_over_r);
     }
   }
   pair_count = count;
@@ -441,7 +450,6 @@ void PairDSPH::sum_density()
 {
   if (!summation) return;
   grow_work_arrays();
-  build_pair_terms();
   if (domain->dimension == 2)
     sum_density_in<2>();
   else
@@ -467,7 +475,7 @@ template <int D> void PairDSPH::sum_density_in()
       volume[i] = 1.0;
       summed_density[i] = mass[type[i]];
     }
-    auto &sums = gather_pair_sums<D, 1, dsph::kValueSums>(kernel, summed_density, 1);
+    auto &sums = gather_pair_sums<D, 1, dsph::kValueSums>(kernel, summed_density, 1, true);
     for (int ii = 0; ii < half_list->inum; ++ii) {
       const int i = half_list->ilist[ii];
       atom->rho[i] = sums[i].finish(dsph::Method::isph, Field(summed_density[i])).f(0);
@@ -477,7 +485,7 @@ template <int D> void PairDSPH::sum_density_in()
 
   compute_summation_volumes<D>(kernel);
   for (int i = 0; i < nall; ++i) summed_density[i] = mass[type[i]] / volume[i];
-  auto &sums = gather_pair_sums<D, 1, dsph::kCorrectedValueSums>(kernel, summed_density, 1);
+  auto &sums = gather_pair_sums<D, 1, dsph::kCorrectedValueSums>(kernel, summed_density, 1, false);
   const dsph::ParticleView view{atom->x[0], volume, material, summed_density};
   for (int ii = 0; ii < half_list->inum; ++ii) {
     const int i = half_list->ilist[ii];
@@ -498,12 +506,14 @@ template <int D> void PairDSPH::sum_density_in()
    The sums of the operator for the NF fields at field[stride * j + c] (with volume[] and
    material[] of local and ghost atoms), gathered over the half list: each pair once, the
    kernel evaluated once for both atoms, written to local atoms only (a newton-off list
-   holds a pair with a ghost on both ranks).
+   holds a pair with a ghost on both ranks).  With `build`, this is the step's first pass:
+   it finds the pairs (build_pair_terms) as it goes; otherwise it reads them.
 ------------------------------------------------------------------------- */
 
 template <int D, int NF, unsigned Sums>
 std::vector<dsph::ParticleSums<D, NF, Sums>> &
-PairDSPH::gather_pair_sums(const dsph::CubicSplineKernel &kernel, const double *field, int stride)
+PairDSPH::gather_pair_sums(const dsph::CubicSplineKernel &kernel, const double *field, int stride,
+                           bool build)
 {
   using Sum = dsph::ParticleSums<D, NF, Sums>;
   using Vec = Eigen::Matrix<double, D, 1>;
@@ -517,15 +527,21 @@ PairDSPH::gather_pair_sums(const dsph::CubicSplineKernel &kernel, const double *
   const double w0 = kernel.value(0.0);
   for (int i = 0; i < nlocal; ++i) sums[i].reset(w0 * volume[i], fields_of(i));
 
-  for (std::size_t p = 0; p < pair_count; ++p) {
-    const PairTerm &pair = pair_terms[p];
-    const int i = pair.i, j = pair.j;
-    const Vec xij = Eigen::Map<const Eigen::Vector3d>(pair.xij).template head<D>();
+  double **x = atom->x;
+  const auto add = [&](int i, int j, double w, double dw_over_r) {
+    Vec xij;
+    for (int a = 0; a < D; ++a) xij(a) = x[i][a] - x[j][a];
     Vec grad_i = Vec::Zero();
-    if constexpr (Sum::Set::kNeedsGradient) grad_i = pair.dw_over_r * xij;
+    if constexpr (Sum::Set::kNeedsGradient) grad_i = dw_over_r * xij;
     dsph::add_pair<D, NF, Sums>(sums[i], j < nlocal ? &sums[j] : nullptr,
-                                material[i] == material[j], pair.w, grad_i, xij, volume[i],
-                                volume[j], fields_of(i), fields_of(j));
+                                material[i] == material[j], w, grad_i, xij, volume[i], volume[j],
+                                fields_of(i), fields_of(j));
+  };
+  if (build) {
+    build_pair_terms(add);
+  } else {
+    for (std::size_t p = 0; p < pair_count; ++p)
+      add(pair_terms[p].i, pair_terms[p].j, pair_terms[p].w, pair_terms[p].dw_over_r);
   }
   return sums;
 }
@@ -551,7 +567,8 @@ template <int D> void PairDSPH::compute_summation_volumes(const dsph::CubicSplin
   // f = 1 with unit volumes.  With last step's m / rho instead, the normalised sums would
   // ignore compression altogether, and a continuity density filtered by them every step
   // drifts (measured in the shock tube).  The same pass finds the interface atoms.
-  const auto &number_density = gather_pair_sums<D, 1, dsph::kWeightSum>(kernel, summed_density, 1);
+  const auto &number_density =
+      gather_pair_sums<D, 1, dsph::kWeightSum>(kernel, summed_density, 1, true);
   interface_atoms.clear();
   for (int ii = 0; ii < half_list->inum; ++ii) {
     const int i = half_list->ilist[ii];
@@ -673,7 +690,8 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
     const PairTerm &pair = pair_terms[p];
     const int i = pair.i, j = pair.j;
     const bool j_local = j < nlocal;
-    const VecD xij = Eigen::Map<const Eigen::Vector3d>(pair.xij).template head<D>();
+    VecD xij;
+    for (int a = 0; a < D; ++a) xij(a) = x[i][a] - x[j][a];
     const VecD grad_w = pair.dw_over_r * xij;
     const VecD vi = velocity_of(i), vj = velocity_of(j);
     dsph::add_pair<D, D, Sums>(sums[i], j_local ? &sums[j] : nullptr, material[i] == material[j],
@@ -730,8 +748,8 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
     }
     if (evflag) {
       const double fz = D == 3 ? force(D - 1) : 0.0;
-      ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, force(0), force(1), fz, pair.xij[0], pair.xij[1],
-                   pair.xij[2]);
+      ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, force(0), force(1), fz, x[i][0] - x[j][0],
+                   x[i][1] - x[j][1], x[i][2] - x[j][2]);
     }
   }
   pair_terms_current = false;    // positions move before the next use

@@ -68,12 +68,10 @@ class PairDSPH : public Pair {
   FixDSPH *fix;
   enum { FULL_LIST, HALF_LIST };
   class NeighList *half_list;    // newton off, built from the full list (`list`)
-  // A pair of the half list inside the cutoff, with its kernel terms: W(r), (dW/dr) / r
-  // and x_i - x_j, evaluated once per step for every pass over the pairs.
+  // A pair of the half list inside the cutoff, with its kernel terms W(r) and (dW/dr) / r, evaluated once per step for every pass over the pairs.
   struct PairTerm {
     int i, j;
     double w, dw_over_r;
-    double xij[3];
   };
   std::vector<PairTerm> pair_terms;    // the first pair_count entries are this step's
   std::size_t pair_count;
@@ -110,12 +108,14 @@ class PairDSPH : public Pair {
   void forward_volumes();
   int gather_candidates(int i);
   void build_pair_terms();
+  template <class Visit> void build_pair_terms(Visit &&visit);
   template <int D, unsigned Sums> void compute_in();
   template <int D> void sum_density_in();
   template <int D> void compute_summation_volumes(const dsph::CubicSplineKernel &kernel);
   template <int D, int NF, unsigned Sums>
   std::vector<dsph::ParticleSums<D, NF, Sums>> &
-  gather_pair_sums(const dsph::CubicSplineKernel &kernel, const double *field, int stride);
+  gather_pair_sums(const dsph::CubicSplineKernel &kernel, const double *field, int stride,
+                   bool build);
   void point_volume(int i);
   void point_state(int i);
   void read_materials(const std::string &file, const std::vector<std::string> &names);

@@ -22,7 +22,8 @@ std::vector<AtomRecord> dump_records(const std::string& path)
   return out;
 }
 
-void expect_one_and_two_ranks_agree(int dim, const std::string& options)
+// `two_ranks_settings` is added to the 2-rank input only (after the header).
+void expect_one_and_two_ranks_agree(int dim, const std::string& options, const std::string& two_ranks_settings = "")
 {
   const std::string dir = dsph_test::work_dir("lmp-pair");
   const std::string materials = dir + "/test-lj.dsph";
@@ -38,8 +39,8 @@ void expect_one_and_two_ranks_agree(int dim, const std::string& options)
   for (int ranks : {1, 2}) {
     const std::string dump = dir + "/" + name + ".np" + std::to_string(ranks) + ".dump";
     std::remove(dump.c_str());
-    std::string script = dsph_test::impact_header(dim) + "read_data " + data + "\ngroup shot type 2\n" +
-                         dsph_test::impact_physics(dim, materials, options);
+    std::string script = dsph_test::impact_header(dim) + (ranks == 2 ? two_ranks_settings : "") + "read_data " + data +
+                         "\ngroup shot type 2\n" + dsph_test::impact_physics(dim, materials, options);
     script +=
         "compute props all property/atom rho esph\nthermo_style custom step f_int[1] f_int[2] f_int[3] "
         "f_int[4]\nthermo 10\nrun 50\n";
@@ -54,7 +55,8 @@ void expect_one_and_two_ranks_agree(int dim, const std::string& options)
   }
   std::string where;
   const double worst = dsph_test::worst_column_difference(by_ranks[0], by_ranks[1], &where);
-  std::printf("measured: %dD, 1 rank vs 2 ranks after 50 steps, worst column-relative difference %.3g\n", dim, worst);
+  std::printf("measured: %dD (%s%s), 1 rank vs 2 ranks after 50 steps, worst column-relative difference %.3g\n", dim,
+              options.c_str(), two_ranks_settings.empty() ? "" : ", 2 ranks with newton off", worst);
   EXPECT_LT(worst, 1e-10) << where;
   double interfaces = 0.0;
   for (const auto& r : by_ranks[0]) interfaces += r.values[8 + 13];
@@ -71,4 +73,13 @@ TEST(LmpPair, Impact2dOneAndTwoRanksAgreeAfter50Steps)
 TEST(LmpPair, Impact3dWithSummationOneAndTwoRanksAgreeAfter50Steps)
 {
   expect_one_and_two_ranks_agree(3, "interface dsph density summation viscosity 1.0 1.0");
+}
+
+// The pair loops use a newton-off half list whatever the newton setting (no writes to
+// ghosts, no reverse communication): newton off on 2 ranks gives what newton on (the
+// default) gives on 1.  With interface adaptive the interface atoms also take the full
+// list, ghosts included.
+TEST(LmpPair, Impact2dAdaptiveSummationNewtonOffOnTwoRanksAgreesWithOneRank)
+{
+  expect_one_and_two_ranks_agree(2, "interface adaptive density summation viscosity 1.0 1.0", "newton off\n");
 }

@@ -53,6 +53,12 @@ if(TARGET dsphplugin)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_rpath.sh ${DSPH_LAMMPS_PREFIX}
       ${DSPH_LAMMPS_PREFIX}/bin/lmp $<TARGET_FILE:dsph_lammps_library_tests>)
   set_tests_properties(lammps.rpath_loads_our_liblammps PROPERTIES LABELS lammps)
+
+  # Every style under valgrind memcheck: no uninitialised reads, no invalid accesses.
+  add_test(NAME lammps.memcheck_every_style
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_memcheck.sh ${DSPH_LAMMPS_PREFIX}/bin/lmp
+      $<TARGET_FILE:dsphplugin> ${PROJECT_SOURCE_DIR}/potentials ${DSPH_TEST_WORK_DIR}/memcheck)
+  set_tests_properties(lammps.memcheck_every_style PROPERTIES LABELS lammps TIMEOUT 600)
 endif()
 
 # The in-tree route (make yes-dsph, then LAMMPS's CMake); its LAMMPS build is cached by

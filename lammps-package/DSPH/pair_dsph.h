@@ -80,7 +80,7 @@ class PairDSPH : public Pair {
   // What a forward communication carries: the state ghosts need for the forces (rho, vest,
   // deviatoric stress) or, inside sum_density(), the volumes.
   enum class CommStage { STATE, VOLUME };
-  CommStage comm_stage;
+  CommStage comm_stage = CommStage::STATE;
   int nmax;
   int *material;               // per atom (local + ghost): material index
   double *volume;              // m / rho

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -318,9 +319,14 @@ TEST(PairDsphImpact, LinearMomentumIsConservedToRoundOffOver100Steps)
 }
 
 // ---------------------------------------------------------------------------------------
-// (e) 100 steps straight equal 50 + write_restart + read_restart + 50.
+// (e) 100 steps straight equal 50 + write_restart + read_restart + 50.  LAMMPS sorts the
+// atoms at the start of every run (atom_modify sort), and the half-list sums follow the
+// atom order, so the continued run repeats the straight one to round-off; with sorting off,
+// bit for bit.
 
-TEST(PairDsphRestart, RestartContinuesExactly)
+namespace {
+
+double restart_difference(const std::string& settings)
 {
   const std::string materials = materials_file();
   const std::string options = "interface dsph viscosity 1.0 1.0 artificial_stress 0.3 xsph 0.1";
@@ -329,27 +335,42 @@ TEST(PairDsphRestart, RestartContinuesExactly)
   std::vector<AtomRecord> expected;
   {  // one LAMMPS instance at a time (one plugin list per process)
     LammpsSession straight;
-    ASSERT_EQ(straight.command(dsph_test::impact_script(materials, options) + "run 100\n"), "");
+    EXPECT_EQ(straight.command(dsph_test::impact_script(materials, options) + settings + "run 100\n"), "");
     expected = records(straight);
   }
 
   {
     LammpsSession first;
-    ASSERT_EQ(first.command(dsph_test::impact_script(materials, options) + "run 50\nwrite_restart " + restart + "\n"),
+    EXPECT_EQ(first.command(dsph_test::impact_script(materials, options) + settings + "run 50\nwrite_restart " +
+                            restart + "\n"),
               "");
   }
   LammpsSession second;
-  ASSERT_EQ(
-      second.command("read_restart " + restart + "\npair_style dsph 2.6 " + options + "\npair_coeff * * " + materials +
-                     " hard soft\nneighbor 0.3 bin\nneigh_modify every 1 delay 0 check yes\n"
-                     "fix int all dsph\nfix 2d all enforce2d\ntimestep 0.01\nrun 50\n"),
-      "");
+  EXPECT_EQ(second.command("read_restart " + restart + "\n" + settings + "pair_style dsph 2.6 " + options +
+                           "\npair_coeff * * " + materials +
+                           " hard soft\nneighbor 0.3 bin\nneigh_modify every 1 delay 0 check yes\n"
+                           "fix int all dsph\nfix 2d all enforce2d\ntimestep 0.01\nrun 50\n"),
+            "");
   const auto continued = records(second);
-  ASSERT_EQ(continued.size(), expected.size());
+  EXPECT_EQ(continued.size(), expected.size());
+  if (continued.size() != expected.size()) return INFINITY;
   std::string where;
   const double worst = dsph_test::worst_column_difference(expected, continued, &where);
-  std::printf("measured: restart vs straight, worst column-relative difference %.3g\n", worst);
-  EXPECT_LT(worst, 1e-12) << where;
+  std::printf("measured: restart vs straight (%s), worst column-relative difference %.3g (%s)\n",
+              settings.empty() ? "default atom sorting" : "atom sorting off", worst, where.c_str());
+  return worst;
+}
+
+}  // namespace
+
+TEST(PairDsphRestart, RestartContinuesToRoundOff)
+{
+  EXPECT_LT(restart_difference(""), 1e-12);
+}
+
+TEST(PairDsphRestart, RestartContinuesExactlyWithoutAtomSorting)
+{
+  EXPECT_EQ(restart_difference("atom_modify sort 0 0.0\n"), 0.0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -553,6 +574,50 @@ TEST(PairDsphStressForm, ProductFormConservesMomentum)
 TEST(PairDsphErrors, UnknownStressForm)
 {
   expect_error(block_with("pair_style dsph 2.6 stress_form mixed\n"), {"stress_form mixed", "squared, product"});
+}
+
+// A shear flow v_x = y, periodic in x, at the set-up of a run: every row is the same
+// along x, so every atom of a row gets the same force and strain rate, whether its
+// neighbours are local atoms or periodic images.  The images must get the velocity estimate
+// that fix dsph sets in its set-up (a pair communication stage left uninitialized once sent
+// them something else: forces 1e4 times too large next to the periodic boundary).
+TEST(PairDsphGhosts, PeriodicImagesGetTheStateOfTheirOwnersAtSetup)
+{
+  for (const std::string density : {"continuity", "summation"}) {
+    LammpsSession lmp;
+    ASSERT_EQ(lmp.command("units lj\natom_style sph\natom_modify map array\ndimension 2\nboundary p s p\n"
+                          "lattice sq 1.0\nregion box block 0 12 0 8 -0.5 0.5\ncreate_box 1 box\n"
+                          "create_atoms 1 box\nmass 1 2.0\nset type 1 sph/rho 2.0\n"
+                          "pair_style dsph 2.6 density " +
+                          density + " viscosity 1.0 1.0\npair_coeff * * " + materials_file() +
+                          " heavy\nfix int all dsph\nfix 2d all enforce2d\n"
+                          "variable shear atom y\nvelocity all set v_shear 0.0 0.0 units box\nrun 0\n"),
+              "");
+    void* h = lmp.handle();
+    const int nlocal = static_cast<int>(lammps_extract_setting(h, "nlocal"));
+    auto** x = static_cast<double**>(lammps_extract_atom(h, "x"));
+    auto** f = static_cast<double**>(lammps_extract_atom(h, "f"));
+    auto** state = static_cast<double**>(lammps_extract_fix(h, "int", LMP_STYLE_ATOM, LMP_TYPE_ARRAY, 0, 0));
+    ASSERT_NE(state, nullptr);
+    // The first atom found in each row is the reference of that row.
+    std::map<long, int> first_in_row;
+    double scale = 0.0, worst = 0.0;
+    for (int i = 0; i < nlocal; ++i) scale = std::max(scale, std::hypot(f[i][0], f[i][1]));
+    for (int i = 0; i < nlocal; ++i) {
+      const long row = std::lround(x[i][1]);
+      const auto [it, inserted] = first_in_row.emplace(row, i);
+      const int k = it->second;
+      worst = std::max({worst, std::fabs(f[i][0] - f[k][0]), std::fabs(f[i][1] - f[k][1])});
+      // column 10 (index 9): the strain rate D_xy, 1/2 inside the flow
+      EXPECT_NEAR(state[i][9], state[k][9], 1e-12) << density << ": atom at x " << x[i][0] << " y " << x[i][1];
+    }
+    std::printf(
+        "measured: density %s, shear flow across the periodic boundary: largest force %.3g, largest "
+        "difference along a row %.3g\n",
+        density.c_str(), scale, worst);
+    EXPECT_GT(scale, 0.01);  // the free rows at the top and bottom are pulled
+    EXPECT_LT(worst, 1e-12 * scale);
+  }
 }
 
 // The virial tallied per pair equals sum_i x_i . f_i (free boundaries, pair forces only).

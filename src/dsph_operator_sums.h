@@ -27,15 +27,71 @@ enum SumSelection : unsigned {
   kCorrectedGradientSums = kWeightSum | kGradientSums | kMomentSums,
 };
 
-// An R x C sum where it is gathered, an empty matrix where it is not (less to zero and to
-// carry through a pair loop's cache).
-template <bool Gathered, int R, int C>
-using SumMatrix = Eigen::Matrix<double, Gathered ? R : 0, Gathered ? C : 0>;
+// Each sum lives in a base that is empty where it is not gathered: the empty bases take no
+// room (empty-base optimisation), so a pair loop carries through its cache only what it
+// gathers (isph velocity-gradient sums: 48 bytes per set in 2D instead of 80).
+namespace sums_detail {
+// First, so that the count shares its 16 bytes with w.
+struct Count {
+  int count = 0;  // particles in the set
+};
+template <bool Gathered>
+struct Weight {
+};
+template <>
+struct Weight<true> {
+  double w = 0.0;  // sum W V
+};
+template <bool Gathered, int NF>
+struct Value {
+};
+template <int NF>
+struct Value<true, NF> {
+  Eigen::Matrix<double, NF, 1> fw = Eigen::Matrix<double, NF, 1>::Zero();  // sum f W V
+};
+template <bool Gathered, int D>
+struct KeyPoint {
+};
+template <int D>
+struct KeyPoint<true, D> {
+  Eigen::Matrix<double, D, 1> g = Eigen::Matrix<double, D, 1>::Zero();  // sum grad W V
+};
+// Column c of a gradient sum: field c.
+template <bool Gathered, int D, int NF>
+struct Isph {
+};
+template <int D, int NF>
+struct Isph<true, D, NF> {
+  Eigen::Matrix<double, D, NF> fg = Eigen::Matrix<double, D, NF>::Zero();  // sum f grad W V
+};
+template <bool Gathered, int D, int NF>
+struct Gradient {
+};
+template <int D, int NF>
+struct Gradient<true, D, NF> {
+  Eigen::Matrix<double, D, NF> dg = Eigen::Matrix<double, D, NF>::Zero();  // sum (f_j - f_i) grad W V
+};
+template <bool Gathered, int D>
+struct Moment {
+};
+template <int D>
+struct Moment<true, D> {
+  Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero();  // M = sum V grad W (x_j - x_i)^T
+};
+}  // namespace sums_detail
 
 // The sums of method.md over one set of particles (S_i or D_i) for NF fields at once: the
-// fields share every kernel value, so a velocity gradient costs one pass.
+// fields share every kernel value, so a velocity gradient costs one pass.  The count of
+// particles is always there; of the sums (w, fw, g, fg, dg, moment) only those selected
+// by `Sums` exist as members.
 template <int D, int NF, unsigned Sums = kAllSums>
-struct SetSums {
+struct SetSums : sums_detail::Count,
+                 sums_detail::Weight<(Sums & kWeightSum) != 0>,
+                 sums_detail::Value<(Sums & kValueSums) != 0, NF>,
+                 sums_detail::KeyPoint<(Sums & kKeyPointSums) != 0, D>,
+                 sums_detail::Isph<(Sums & kIsphSums) != 0, D, NF>,
+                 sums_detail::Gradient<(Sums & kGradientSums) != 0, D, NF>,
+                 sums_detail::Moment<(Sums & kMomentSums) != 0, D> {
   static constexpr bool kWeight = (Sums & kWeightSum) != 0;
   static constexpr bool kValue = (Sums & kValueSums) != 0;
   static constexpr bool kIsph = (Sums & kIsphSums) != 0;
@@ -47,43 +103,35 @@ struct SetSums {
   static constexpr bool kNeedsGradient = kIsph || kGradient || kMoment || kKeyPoint;
   using Vec = Eigen::Matrix<double, D, 1>;
   using Fields = Eigen::Matrix<double, NF, 1>;
-  int count = 0;
-  double w = 0.0;                                                     // sum W V (kWeightSum)
-  SumMatrix<kValue, NF, 1> fw = SumMatrix<kValue, NF, 1>::Zero();     // sum f W V
-  SumMatrix<kKeyPoint, D, 1> g = SumMatrix<kKeyPoint, D, 1>::Zero();  // sum grad W V
-  // Column c: a gradient sum of field c.
-  SumMatrix<kIsph, D, NF> fg = SumMatrix<kIsph, D, NF>::Zero();          // sum f grad W V (ISPH)
-  SumMatrix<kGradient, D, NF> dg = SumMatrix<kGradient, D, NF>::Zero();  // sum (f_j - f_i) grad W V
-  SumMatrix<kMoment, D, D> moment = SumMatrix<kMoment, D, D>::Zero();    // M = sum V grad W (x_j - x_i)^T
 
   void add_self(double w0_volume, const Fields& fi)
   {
     ++count;
-    if constexpr (kWeight) w += w0_volume;
-    if constexpr (kValue) fw += fi * w0_volume;
+    if constexpr (kWeight) this->w += w0_volume;
+    if constexpr (kValue) this->fw += fi * w0_volume;
   }
 
   // wv = W_ij V_j, gradv = grad_i W_ij V_j, xji = x_j - x_i.
   void add(double wv, const Vec& gradv, const Vec& xji, const Fields& fj, const Fields& fi)
   {
     ++count;
-    if constexpr (kWeight) w += wv;
-    if constexpr (kValue) fw += fj * wv;
-    if constexpr (kKeyPoint) g += gradv;
-    if constexpr (kIsph) fg += gradv * fj.transpose();
-    if constexpr (kGradient) dg += gradv * (fj - fi).transpose();
-    if constexpr (kMoment) moment += gradv * xji.transpose();
+    if constexpr (kWeight) this->w += wv;
+    if constexpr (kValue) this->fw += fj * wv;
+    if constexpr (kKeyPoint) this->g += gradv;
+    if constexpr (kIsph) this->fg += gradv * fj.transpose();
+    if constexpr (kGradient) this->dg += gradv * (fj - fi).transpose();
+    if constexpr (kMoment) this->moment += gradv * xji.transpose();
   }
 
   SetSums& operator+=(const SetSums& o)
   {
     count += o.count;
-    w += o.w;
-    fw += o.fw;
-    g += o.g;
-    fg += o.fg;
-    dg += o.dg;
-    moment += o.moment;
+    if constexpr (kWeight) this->w += o.w;
+    if constexpr (kValue) this->fw += o.fw;
+    if constexpr (kKeyPoint) this->g += o.g;
+    if constexpr (kIsph) this->fg += o.fg;
+    if constexpr (kGradient) this->dg += o.dg;
+    if constexpr (kMoment) this->moment += o.moment;
     return *this;
   }
 };

@@ -686,9 +686,25 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
   const auto block_of = [](const double *voigt) {
     return MatD(dsph::symmetric_from_voigt(voigt).template topLeftCorner<D, D>());
   };
+  // The pairs come grouped by i: i's force and energy rate add up in locals (registers),
+  // stored when the next atom's pairs begin.
+  int current = -1;
+  VecD force_current = VecD::Zero();
+  double desph_current = 0.0;
+  const auto store_current = [&]() {
+    if (current < 0) return;
+    for (int a = 0; a < D; ++a) f[current][a] += force_current(a);
+    desph[current] += desph_current;
+  };
   for (std::size_t p = 0; p < pair_count; ++p) {
     const PairTerm &pair = pair_terms[p];
     const int i = pair.i, j = pair.j;
+    if (i != current) {
+      store_current();
+      current = i;
+      force_current.setZero();
+      desph_current = 0.0;
+    }
     const bool j_local = j < nlocal;
     VecD xij;
     for (int a = 0; a < D; ++a) xij(a) = x[i][a] - x[j][a];
@@ -731,8 +747,8 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
     // The pair tensor is symmetric in i and j and grad W antisymmetric: j gets -force,
     // and the same energy rate.
     const double energy_rate = 0.5 * force.dot(vij);
-    for (int a = 0; a < D; ++a) f[i][a] += force(a);
-    desph[i] -= energy_rate;
+    force_current += force;
+    desph_current -= energy_rate;
     if (j_local) {
       for (int a = 0; a < D; ++a) f[j][a] -= force(a);
       desph[j] -= energy_rate;
@@ -752,6 +768,7 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
                    x[i][1] - x[j][1], x[i][2] - x[j][2]);
     }
   }
+  store_current();
   pair_terms_current = false;    // positions move before the next use
 
   // Velocity gradient by the interface operator: strain rate, spin and density rate.

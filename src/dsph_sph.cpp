@@ -26,24 +26,6 @@ Eigen::Matrix3d artificial_stress(const Eigen::Matrix3d& sigma_over_rho2, double
   return R;
 }
 
-double number_density(const CubicSplineKernel& kernel, const double* x, int i, const int* candidates, int n_candidates,
-                      const int* material, bool* interface)
-{
-  const double cutsq = kernel.support() * kernel.support();
-  double sum = kernel.value(0.0);
-  bool foreign = false;
-  for (int n = 0; n < n_candidates; ++n) {
-    const int j = candidates[n];
-    if (j == i) continue;
-    const double rsq = distance_squared(x + 3 * i, x + 3 * j, kernel.dim());
-    if (rsq >= cutsq) continue;
-    sum += kernel.value(std::sqrt(rsq));
-    if (material && material[j] != material[i]) foreign = true;
-  }
-  if (interface) *interface = foreign;
-  return sum;
-}
-
 double own_material_volume(const CubicSplineKernel& kernel, const ParticleView& particles, int i, const int* candidates,
                            int n_candidates)
 {

@@ -83,14 +83,6 @@ Eigen::Matrix3d artificial_stress(const Eigen::Matrix3d& sigma_over_rho2, double
 // length (Monaghan 1992).  Infinity when neither limits (c + |v| = 0 and a = 0).
 double stable_time_step(double cfl, double smoothing_length, double signal_speed, double acceleration);
 
-// The number density n_i = sum_j W_ij over the candidates inside the support, i itself
-// included (once, with W(0), whether or not it is among the candidates).  1 / n_i is the
-// particle volume that the current positions imply, whatever the masses.  With `material`
-// and `interface` given, *interface tells in the same pass whether a particle of another
-// material lies inside the support (is_interface's test).
-double number_density(const CubicSplineKernel& kernel, const double* x, int i, const int* candidates, int n_candidates,
-                      const int* material = nullptr, bool* interface = nullptr);
-
 // One fixed-point step for the volume of an interface particle i from its own material
 // only: V_i = phi_i / n_i^S, with n_i^S = sum_{S_i} W_ij (the own-material number density,
 // truncated at the interface) and phi_i = sum_{S_i} W_ij V_j / sum_{N_i} W_ij V_j (the

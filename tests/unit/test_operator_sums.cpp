@@ -15,30 +15,6 @@ namespace {
 
 using dsph::Method;
 
-template <int D, int NF, unsigned Sums>
-std::vector<dsph::ParticleSums<D, NF, Sums>> pair_sums(const dsph::CubicSplineKernel& kernel,
-                                                       const dsph::ParticleSet& set)
-{
-  using Vec = Eigen::Matrix<double, D, 1>;
-  using Fields = Eigen::Matrix<double, NF, 1>;
-  const int n = set.size();
-  std::vector<dsph::ParticleSums<D, NF, Sums>> sums(n);
-  for (int i = 0; i < n; ++i) sums[i].reset(kernel.value(0.0) * set.volume[i], Fields::Constant(set.f[i]));
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      Vec xij;
-      for (int a = 0; a < D; ++a) xij(a) = set.x[3 * i + a] - set.x[3 * j + a];
-      const double r = xij.norm();
-      if (r >= kernel.support()) continue;
-      double w = 0.0, dw = 0.0;
-      kernel.value_and_derivative(r, w, dw);
-      const Vec grad_i = r > 0.0 ? Vec((dw / r) * xij) : Vec(Vec::Zero());
-      dsph::add_pair<D, NF, Sums>(sums[i], &sums[j], set.material[i] == set.material[j], w, grad_i, xij, set.volume[i],
-                                  set.volume[j], Fields::Constant(set.f[i]), Fields::Constant(set.f[j]));
-    }
-  return sums;
-}
-
 // Two materials split by a tilted plane, jittered particles, a field with a jump and a kink.
 template <int D>
 dsph::ParticleSet two_material_set()
@@ -57,11 +33,11 @@ void expect_pair_sums_equal_the_operator()
 {
   const dsph::CubicSplineKernel kernel(D, 1.3);
   const dsph::ParticleSet set = two_material_set<D>();
-  const auto all = pair_sums<D, 1, dsph::kAllSums>(kernel, set);
-  const auto value = pair_sums<D, 1, dsph::kCorrectedValueSums>(kernel, set);
-  const auto gradient = pair_sums<D, 1, dsph::kCorrectedGradientSums>(kernel, set);
-  const auto isph_value = pair_sums<D, 1, dsph::kValueSums>(kernel, set);
-  const auto isph_gradient = pair_sums<D, 1, dsph::kIsphSums>(kernel, set);
+  const auto all = dsph_test::pair_sums<D, 1, dsph::kAllSums>(kernel, set);
+  const auto value = dsph_test::pair_sums<D, 1, dsph::kCorrectedValueSums>(kernel, set);
+  const auto gradient = dsph_test::pair_sums<D, 1, dsph::kCorrectedGradientSums>(kernel, set);
+  const auto isph_value = dsph_test::pair_sums<D, 1, dsph::kValueSums>(kernel, set);
+  const auto isph_gradient = dsph_test::pair_sums<D, 1, dsph::kIsphSums>(kernel, set);
   int interfaces = 0;
   for (Method method : {Method::isph, Method::cspm, Method::dsph}) {
     for (int i = 0; i < set.size(); ++i) {

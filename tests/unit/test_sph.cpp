@@ -163,6 +163,8 @@ TEST(StableTimeStep, TheSmallerOfTheAcousticAndTheForceLimit)
 
 namespace {
 
+// The number density pair dsph's density summation uses: the weight sums with unit volumes,
+// gathered pair by pair.
 TEST(NumberDensity, SumsTheKernelOverTheSupportWithTheParticleItselfOnce)
 {
   const CubicSplineKernel kernel(2, 1.3);
@@ -176,24 +178,18 @@ TEST(NumberDensity, SumsTheKernelOverTheSupportWithTheParticleItselfOnce)
     const double r = std::hypot(set.x[3 * i] - set.x[3 * j], set.x[3 * i + 1] - set.x[3 * j + 1]);
     expected += kernel.value(r);  // includes j == i with W(0); W = 0 beyond the support
   }
-  EXPECT_NEAR(dsph::number_density(kernel, set.x.data(), i, all.data(), set.size()), expected, 1e-14);
-  // Without i among the candidates, i still counts once.
-  std::vector<int> others;
-  for (int j : all)
-    if (j != i) others.push_back(j);
-  EXPECT_NEAR(dsph::number_density(kernel, set.x.data(), i, others.data(), static_cast<int>(others.size())), expected,
-              1e-14);
+  const auto sums = dsph_test::pair_sums<2, 1, dsph::kWeightSum>(kernel, set, true);
+  EXPECT_NEAR(sums[i].same.w + sums[i].foreign.w, expected, 1e-14);
   // A lattice of spacing 1 (jittered by 0.2) has a number density near 1.
   EXPECT_NEAR(expected, 1.0, 0.1);
 
   // The interface flag of the same pass is is_interface's answer.
-  bool interface = true;
-  dsph::number_density(kernel, set.x.data(), i, all.data(), set.size(), set.material.data(), &interface);
-  EXPECT_FALSE(interface);
+  EXPECT_EQ(sums[i].foreign.count, 0);
   set.material[i + 1] = 2;  // a neighbour of another material
-  dsph::number_density(kernel, set.x.data(), i, all.data(), set.size(), set.material.data(), &interface);
-  EXPECT_TRUE(interface);
-  EXPECT_EQ(interface, dsph::is_interface(kernel, set.view(), i, all.data(), set.size()));
+  const auto flagged = dsph_test::pair_sums<2, 1, dsph::kWeightSum>(kernel, set, true);
+  EXPECT_GT(flagged[i].foreign.count, 0);
+  EXPECT_TRUE(dsph::is_interface(kernel, set.view(), i, all.data(), set.size()));
+  EXPECT_NEAR(flagged[i].same.w + flagged[i].foreign.w, expected, 1e-14);
 }
 
 }  // namespace
@@ -211,6 +207,7 @@ TEST(OwnMaterialVolume, ExactVolumesAreAFixedPointWhereTheSpacingJumps)
   for (int k = 0; k < 30; ++k) set.add(set.size() + 1, 0.7 + k * 0.4, 0.0, 0.0, 0.4, 2, 0.0);  // x >= 0.7
   const std::vector<int> all = dsph_test::all_indices(set);
   const dsph::ParticleView view = set.view();
+  const auto number_density = dsph_test::pair_sums<1, 1, dsph::kWeightSum>(kernel, set, true);
   int checked = 0;
   double worst_all_materials = 0.0;
   for (int i = 0; i < set.size(); ++i) {
@@ -220,7 +217,7 @@ TEST(OwnMaterialVolume, ExactVolumesAreAFixedPointWhereTheSpacingJumps)
     ++checked;
     EXPECT_NEAR(dsph::own_material_volume(kernel, view, i, all.data(), set.size()), set.volume[i], 0.02 * set.volume[i])
         << "x = " << x;
-    const double naive = 1.0 / dsph::number_density(kernel, set.x.data(), i, all.data(), set.size());
+    const double naive = 1.0 / (number_density[i].same.w + number_density[i].foreign.w);
     worst_all_materials = std::max(worst_all_materials, std::fabs(naive - set.volume[i]) / set.volume[i]);
   }
   EXPECT_GT(checked, 3);

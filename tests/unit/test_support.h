@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "dsph_operator_sums.h"
 #include "dsph_operators.h"
 #include "dsph_particle_set.h"
 
@@ -73,6 +74,34 @@ inline dsph::Approximation approximate_brute(const dsph::CubicSplineKernel& kern
 {
   const std::vector<int> candidates = all_indices(set);
   return dsph::approximate(kernel, method, set.view(), i, candidates.data(), static_cast<int>(candidates.size()), key);
+}
+
+// The operator sums of every particle gathered pair by pair: add_pair over each pair once,
+// as pair dsph does over its half list.  With `unit_volumes` every V is 1, so the weight
+// sum is the number density sum_j W_ij (i's own W(0) included).
+template <int D, int NF, unsigned Sums>
+std::vector<dsph::ParticleSums<D, NF, Sums>> pair_sums(const dsph::CubicSplineKernel& kernel,
+                                                       const dsph::ParticleSet& set, bool unit_volumes = false)
+{
+  using Vec = Eigen::Matrix<double, D, 1>;
+  using Fields = Eigen::Matrix<double, NF, 1>;
+  const int n = set.size();
+  std::vector<dsph::ParticleSums<D, NF, Sums>> sums(n);
+  const auto volume = [&](int k) { return unit_volumes ? 1.0 : set.volume[k]; };
+  for (int i = 0; i < n; ++i) sums[i].reset(kernel.value(0.0) * volume(i), Fields::Constant(set.f[i]));
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      Vec xij;
+      for (int a = 0; a < D; ++a) xij(a) = set.x[3 * i + a] - set.x[3 * j + a];
+      const double r = xij.norm();
+      if (r >= kernel.support()) continue;
+      double w = 0.0, dw = 0.0;
+      kernel.value_and_derivative(r, w, dw);
+      const Vec grad_i = r > 0.0 ? Vec((dw / r) * xij) : Vec(Vec::Zero());
+      dsph::add_pair<D, NF, Sums>(sums[i], &sums[j], set.material[i] == set.material[j], w, grad_i, xij, volume(i),
+                                  volume(j), Fields::Constant(set.f[i]), Fields::Constant(set.f[j]));
+    }
+  return sums;
 }
 
 // True when a particle of another material lies strictly inside the support of i.

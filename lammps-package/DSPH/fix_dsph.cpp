@@ -117,9 +117,10 @@ void FixDSPH::setup_pre_force(int /*vflag*/)
 
 /* ----------------------------------------------------------------------
    Velocity Verlet for x and v (velocity estimate vest as in fix sph); density (with
-   density continuity; summation replaces it in pre_force), energy and deviatoric stress advance over the full step with the rates of the last force
-   evaluation.  Those rates depend only on the saved state, so a restart recomputes them
-   exactly.
+   density continuity; summation replaces it in pre_force), energy and deviatoric stress
+   advance over the full step with the rates of the last force evaluation.  Those rates
+   depend only on the saved state, so a restart recomputes them (to round-off: the pair's
+   sums follow the atom order, which LAMMPS re-sorts at the start of a run).
 ------------------------------------------------------------------------- */
 
 void FixDSPH::initial_integrate(int /*vflag*/)

@@ -68,7 +68,8 @@ class PairDSPH : public Pair {
   FixDSPH *fix;
   enum { FULL_LIST, HALF_LIST };
   class NeighList *half_list;    // newton off, built from the full list (`list`)
-  // A pair of the half list inside the cutoff, with its kernel terms W(r) and (dW/dr) / r, evaluated once per step for every pass over the pairs.
+  // A pair of the half list inside the cutoff, with its kernel terms W(r) and (dW/dr) / r,
+  // evaluated once per step for every pass over the pairs.
   struct PairTerm {
     int i, j;
     double w, dw_over_r;

@@ -177,6 +177,7 @@ struct FieldsResult {
   Eigen::Matrix<double, D, NF> grad;
   bool interface = false;
   bool fallback = false;
+  bool own_material = false;  // the gradient is DSPH's, from i's own material alone
 };
 
 // CSPM over the sums `all`; the fallback (f_i, zero gradient) where M is degenerate.  The
@@ -234,6 +235,7 @@ FieldsResult<D, NF> finish_operator(Method method, const SetSums<D, NF, Sums>& s
     // x_k = x_j: the foreign terms cancel, leaving CSPM over the same material.
     if constexpr (Set::kValue) out.f = same.fw / same.w;
     if constexpr (Set::kGradient) out.grad.noalias() = same.moment.inverse() * same.dg;
+    out.own_material = true;
   } else {
     out.fallback = true;  // not reached: the caller gathered no sums for this method
   }

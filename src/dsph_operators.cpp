@@ -172,7 +172,10 @@ void choose_adaptive(const CubicSplineKernel& kernel, const ParticleView& p, con
   if (!((full.f - fi).squaredNorm() > threshold_squared * (out.f - fi).squaredNorm())) out.f = full.f;
   Eigen::Matrix<double, D, NF> model;
   if (!own_material_gradient<D, NF>(kernel, p, f, stride, i, candidates, n_candidates, model)) return;
-  if (!((full.grad - model).squaredNorm() > threshold_squared * (out.grad - model).squaredNorm())) out.grad = full.grad;
+  if (!((full.grad - model).squaredNorm() > threshold_squared * (out.grad - model).squaredNorm())) {
+    out.grad = full.grad;
+    out.own_material = false;
+  }
 }
 
 // The one implementation of method.md's operators; `f` holds NF values per particle at
@@ -262,6 +265,7 @@ VelocityGradient approximate_velocity_gradient_in(const CubicSplineKernel& kerne
     for (int a = 0; a < D; ++a) out.L[c][a] = r.grad(a, c);
   out.interface = r.interface;
   out.fallback = r.fallback;
+  out.own_material = r.own_material;
   return out;
 }
 

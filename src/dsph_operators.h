@@ -67,6 +67,7 @@ struct VelocityGradient {
   double L[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
   bool interface = false;
   bool fallback = false;
+  bool own_material = false;  // L is DSPH's, from i's own material alone
 };
 
 // The same operator applied to each velocity component (velocity[3*j + a], stride 3 as

@@ -10,6 +10,7 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "output.h"
 #include "pair_dsph.h"
 #include "update.h"
 
@@ -28,7 +29,8 @@ using namespace FixConst;
 
 FixDSPH::FixDSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), state(nullptr), interface_count(0), fallback_count(0),
-    max_strain_rate(0.0), min_crossing_time(INFINITY), cfl(0.3), end_velocity(nullptr),
+    max_strain_rate(0.0), min_crossing_time(INFINITY), cfl(0.3), adjust_dt(false),
+    end_velocity(nullptr),
     pair(nullptr), global{0.0, 0.0, 0.0, 0.0}, global_step(-1)
 {
   if (!atom->rho_flag || !atom->esph_flag || !atom->vest_flag)
@@ -41,8 +43,10 @@ FixDSPH::FixDSPH(LAMMPS *lmp, int narg, char **arg) :
       cfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(cfl > 0.0) || !(cfl <= 1.0))
         error->all(FLERR, iarg + 1, "Fix dsph cfl must be in (0, 1], got {}", arg[iarg + 1]);
+    } else if (keyword == "adjust_dt") {
+      adjust_dt = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
     } else {
-      error->all(FLERR, iarg, "Unknown fix dsph keyword {} (allowed: cfl)", keyword);
+      error->all(FLERR, iarg, "Unknown fix dsph keyword {} (allowed: cfl, adjust_dt)", keyword);
     }
   }
 
@@ -78,7 +82,7 @@ FixDSPH::~FixDSPH()
 
 int FixDSPH::setmask()
 {
-  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE;
+  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -106,12 +110,18 @@ void FixDSPH::setup_pre_force(int /*vflag*/)
 {
   double **v = atom->v;
   double **vest = atom->vest;
+  double *esph = atom->esph;
   for (int i = 0; i < atom->nlocal; ++i) {
-    const double *end = end_velocity[i];
+    double *end = end_velocity[i];
     const bool continued =
         end[3] == 1.0 && end[0] == v[i][0] && end[1] == v[i][1] && end[2] == v[i][2];
-    if (!continued)
+    if (!continued) {
       for (int a = 0; a < 3; ++a) vest[i][a] = v[i][a];
+      end[PENDING_ENERGY] = 0.0;
+    }
+    // The set-up forces see the energy the last forces saw: without the half-step work
+    // final_integrate added after them (setup() adds it back).
+    esph[i] -= end[PENDING_ENERGY];
   }
 }
 
@@ -152,7 +162,10 @@ void FixDSPH::initial_integrate(int /*vflag*/)
       dsph::symmetric_to_voigt(deviatoric, s + STRESS);
     }
     rho[i] += dt * drho[i];    // drho = 0 with density summation
-    esph[i] += dt * desph[i];
+    // The energy takes the work of each force half in the step it acts in and half in the
+    // next (final_integrate), as the velocity does: at the end of a step the kinetic and
+    // internal energies then account for the same forces.
+    esph[i] += 0.5 * dt * desph[i];
     if (!(rho[i] > 0.0) || !std::isfinite(rho[i]) || !std::isfinite(esph[i]))
       error->one(FLERR,
                  "Fix dsph: atom {} has density {} and energy {} at step {} (must be positive "
@@ -181,19 +194,59 @@ void FixDSPH::final_integrate()
 {
   double **v = atom->v;
   double **f = atom->f;
+  double *esph = atom->esph;
+  const double *desph = atom->desph;
   const double *mass = atom->mass;
   const int *type = atom->type;
   const int *mask = atom->mask;
   const double dtf = 0.5 * update->dt * force->ftm2v;
+  const double half_dt = 0.5 * update->dt;
 
   for (int i = 0; i < atom->nlocal; ++i) {
     if (mask[i] & groupbit) {
       const double dtfm = dtf / mass[type[i]];
       for (int a = 0; a < 3; ++a) v[i][a] += dtfm * f[i][a];
+      end_velocity[i][PENDING_ENERGY] = half_dt * desph[i];
+      esph[i] += end_velocity[i][PENDING_ENERGY];
     }
     for (int a = 0; a < 3; ++a) end_velocity[i][a] = v[i][a];
     end_velocity[i][3] = 1.0;
   }
+}
+
+/* ----------------------------------------------------------------------
+   adjust_dt: the next step takes the stable time step of this step's forces (output 4), the
+   way fix dt/reset hands a new step to the other styles.
+------------------------------------------------------------------------- */
+
+void FixDSPH::setup(int /*vflag*/)
+{
+  double *esph = atom->esph;
+  for (int i = 0; i < atom->nlocal; ++i) esph[i] += end_velocity[i][PENDING_ENERGY];
+  if (adjust_dt) apply_stable_time_step();
+}
+
+void FixDSPH::end_of_step()
+{
+  if (adjust_dt) apply_stable_time_step();
+}
+
+void FixDSPH::apply_stable_time_step()
+{
+  reduce_globals();
+  const double dt = global[3];
+  if (!std::isfinite(dt) || !(dt > 0.0))
+    error->all(FLERR,
+               "Fix dsph {} adjust_dt: no stable time step at step {} (nothing moves and no "
+               "atom has a sound speed); set the timestep yourself",
+               id, update->ntimestep);
+  if (dt == update->dt) return;
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
 }
 
 /* ----------------------------------------------------------------------

@@ -32,17 +32,20 @@ class FixDSPH : public Fix {
     NCOLUMNS = 21
   };
   // The private per-atom part: the velocity at the end of the last step and whether it is
-  // set, to tell a continued run (keep vest) from changed velocities (vest = v).
-  enum { NPRIVATE = 4 };
+  // set, to tell a continued run (keep vest) from changed velocities (vest = v); and the
+  // energy final_integrate added after the last forces (half a step of their work).
+  enum { PENDING_ENERGY = 4, NPRIVATE = 5 };
 
   FixDSPH(class LAMMPS *, int, char **);
   ~FixDSPH() override;
   int setmask() override;
   void init() override;
+  void setup(int) override;
   void setup_pre_force(int) override;
   void initial_integrate(int) override;
   void pre_force(int) override;
   void final_integrate() override;
+  void end_of_step() override;
   double compute_vector(int) override;
 
   double memory_usage() override;
@@ -64,12 +67,14 @@ class FixDSPH : public Fix {
 
  private:
   double cfl;
+  bool adjust_dt;    // each step takes the stable time step of the last forces
   double **end_velocity;    // NPRIVATE per atom
   PairDSPH *pair;
   double global[4];
   bigint global_step;
 
   void reduce_globals();
+  void apply_stable_time_step();
 };
 
 }    // namespace LAMMPS_NS

@@ -17,6 +17,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "dsph_interface_velocity.h"
 #include "dsph_operator_sums.h"
 #include "dsph_sph.h"
 
@@ -48,11 +49,12 @@ double spacing_of(double volume, int dim)
 PairDSPH::PairDSPH(LAMMPS *lmp) :
     Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph),
     jump_threshold(dsph::kDefaultJumpThreshold), summation(false), stress_product(false),
-    pressure_only(false), viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0),
+    pressure_only(false), interface_velocity(true), viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0),
     xsph_epsilon(0.0), fix(nullptr), half_list(nullptr), pair_count(0), pair_terms_current(false),
     pair_terms_step(-1), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
     sound_speed(nullptr), inverse_density(nullptr), stress_over_rho(nullptr), artificial(nullptr),
-    summed_density(nullptr)
+    summed_density(nullptr), velocity_gradient(nullptr), own_material(nullptr),
+    interface_distance(nullptr)
 {
   restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
   one_coeff = 1;
@@ -77,6 +79,7 @@ PairDSPH::~PairDSPH()
 /* ----------------------------------------------------------------------
    pair_style dsph cutoff [interface M] [jump_threshold T] [density continuity|summation]
      [stress_form squared|product] [viscosity alpha beta] [artificial_stress eps] [xsph eps]
+     [interface_velocity yes|no]
 ------------------------------------------------------------------------- */
 
 void PairDSPH::settings(int narg, char **arg)
@@ -89,6 +92,7 @@ void PairDSPH::settings(int narg, char **arg)
   interface_method = dsph::Method::dsph;
   summation = false;
   stress_product = false;
+  interface_velocity = true;
   viscosity_alpha = viscosity_beta = 0.0;
   artificial_stress_epsilon = xsph_epsilon = 0.0;
 
@@ -135,6 +139,10 @@ void PairDSPH::settings(int narg, char **arg)
       need(1);
       stress_product = second_of(iarg + 1, "squared", "product");
       iarg += 2;
+    } else if (keyword == "interface_velocity") {
+      need(1);
+      interface_velocity = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+      iarg += 2;
     } else if (keyword == "density") {
       need(1);
       summation = second_of(iarg + 1, "continuity", "summation");
@@ -157,8 +165,8 @@ void PairDSPH::settings(int narg, char **arg)
       iarg += 2;
     } else {
       error->all(FLERR, iarg,
-                 "Unknown pair style dsph keyword {} (allowed: interface, jump_threshold, density, "
-                 "stress_form, viscosity, artificial_stress, xsph)",
+                 "Unknown pair style dsph keyword {} (allowed: interface, jump_threshold, "
+                 "interface_velocity, density, stress_form, viscosity, artificial_stress, xsph)",
                  keyword);
     }
   }
@@ -318,6 +326,9 @@ void PairDSPH::destroy_work_arrays()
   memory->destroy(stress_over_rho);
   memory->destroy(artificial);
   memory->destroy(summed_density);
+  memory->destroy(velocity_gradient);
+  memory->destroy(own_material);
+  memory->destroy(interface_distance);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -335,6 +346,9 @@ void PairDSPH::grow_work_arrays()
   memory->create(stress_over_rho, nmax, 6, "dsph:stress_over_rho");
   memory->create(artificial, nmax, 6, "dsph:artificial");
   memory->create(summed_density, nmax, "dsph:summed_density");
+  memory->create(velocity_gradient, nmax, 9, "dsph:velocity_gradient");
+  memory->create(own_material, nmax, "dsph:own_material");
+  memory->create(interface_distance, nmax, "dsph:interface_distance");
 }
 
 /* ----------------------------------------------------------------------
@@ -627,17 +641,17 @@ void PairDSPH::compute(int eflag, int vflag)
   for (int i = 0; i < nall; ++i) point_state(i);
   if (!pair_terms_current || pair_terms_step != update->ntimestep) build_pair_terms();
 
-  // ISPH's velocity gradient needs only its own sums; the normalised operators need the
-  // corrected ones.
+  // ISPH's velocity gradient needs only the difference sums; the normalised operators need
+  // the corrected ones.
   const bool isph = interface_method == dsph::Method::isph;
   if (domain->dimension == 2) {
     if (isph)
-      compute_in<2, dsph::kIsphSums>();
+      compute_in<2, dsph::kGradientSums>();
     else
       compute_in<2, dsph::kCorrectedGradientSums>();
   } else {
     if (isph)
-      compute_in<3, dsph::kIsphSums>();
+      compute_in<3, dsph::kGradientSums>();
     else
       compute_in<3, dsph::kCorrectedGradientSums>();
   }
@@ -771,16 +785,23 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
   store_current();
   pair_terms_current = false;    // positions move before the next use
 
-  // Velocity gradient by the interface operator: strain rate, spin and density rate.
-  int interfaces = 0, fallbacks = 0;
-  double max_strain_rate = 0.0;
-  double min_crossing_time = INFINITY;
+  // Velocity gradient by the interface operator, L(a, b) = d v_a / d x_b.
   const dsph::ParticleView view{x[0], volume, material, nullptr};
+  int interfaces = 0, fallbacks = 0;
+  bool any_own_material = false;
   for (int ii = 0; ii < half_list->inum; ++ii) {
     const int i = half_list->ilist[ii];
-    Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
-    bool interface, fallback;
-    if (interface_method == dsph::Method::adaptive && sums[i].foreign.count > 0) {
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
+    L.setZero();
+    bool interface, fallback, own;
+    if (interface_method == dsph::Method::isph) {
+      // Galilean invariant: sum (v_j - v_i) grad W V (the stock continuity form).  The
+      // static contract's sum v_j grad W V would give a body in uniform motion a density
+      // rate at its free surfaces.
+      L.template topLeftCorner<D, D>() = (sums[i].same.dg + sums[i].foreign.dg).transpose();
+      interface = sums[i].foreign.count > 0;
+      fallback = own = false;
+    } else if (interface_method == dsph::Method::adaptive && sums[i].foreign.count > 0) {
       // The adaptive choice needs the neighbours again (the own-material model fit).
       const int jnum = gather_candidates(i);
       const dsph::VelocityGradient gradient = dsph::approximate_velocity_gradient(
@@ -789,25 +810,38 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
         for (int b = 0; b < 3; ++b) L(a, b) = gradient.L[a][b];
       interface = gradient.interface;
       fallback = gradient.fallback;
+      own = gradient.own_material;
     } else {
       const dsph::FieldsResult<D, D> gradient = sums[i].finish(interface_method, velocity_of(i));
       // grad(a, c) = d v_c / d x_a, so L = grad^T.
       L.template topLeftCorner<D, D>() = gradient.grad.transpose();
       interface = gradient.interface;
       fallback = gradient.fallback;
+      own = gradient.own_material;
     }
+    own_material[i] = own;
+    any_own_material = any_own_material || own;
+    fix->state[i][FixDSPH::INTERFACE] = interface ? 1.0 : 0.0;
+    fix->state[i][FixDSPH::FALLBACK] = fallback ? 1.0 : 0.0;
+    interfaces += interface;
+    fallbacks += fallback;
+  }
+  if (interface_velocity) add_interface_velocity<D, Sum>(sums, any_own_material);
+
+  // Strain rate, spin and density rate.
+  double max_strain_rate = 0.0;
+  double min_crossing_time = INFINITY;
+  for (int ii = 0; ii < half_list->inum; ++ii) {
+    const int i = half_list->ilist[ii];
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
     const Eigen::Matrix3d Dij = 0.5 * (L + L.transpose());
     double *state = fix->state[i];
     dsph::symmetric_to_voigt(Dij, state + FixDSPH::STRAIN_RATE);
     dsph::skew_to_components(0.5 * (L - L.transpose()), state + FixDSPH::SPIN);
-    state[FixDSPH::INTERFACE] = interface ? 1.0 : 0.0;
-    state[FixDSPH::FALLBACK] = fallback ? 1.0 : 0.0;
     drho[i] = summation ? 0.0 : -rho[i] * L.trace();
     if (xsph)
       for (int a = 0; a < 3; ++a) state[FixDSPH::XSPH + a] *= xsph_epsilon;
 
-    interfaces += interface;
-    fallbacks += fallback;
     max_strain_rate = MAX(max_strain_rate, dsph::strain_rate_norm(Dij));
     const double speed =
         std::sqrt(vest[i][0] * vest[i][0] + vest[i][1] * vest[i][1] + vest[i][2] * vest[i][2]);
@@ -820,6 +854,130 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
   fix->min_crossing_time = min_crossing_time;
 }
 
+/* ----------------------------------------------------------------------
+   The interface velocity of every pair of different materials added to the gradients that
+   are DSPH's own-material ones (src/dsph_interface_velocity.h): each side's velocity is
+   extrapolated to the interface with its own gradient (ghosts get theirs by a forward
+   communication), and the gap between the two, shared by the impedances, enters i's
+   gradient through M(N_i)^-1.  Zero where the two fields meet continuously.
+------------------------------------------------------------------------- */
+
+template <int D, class Sum>
+void PairDSPH::add_interface_velocity(const std::vector<Sum> &sums, bool any_own_material)
+{
+  int any = any_own_material ? 1 : 0, any_all = 0;
+  MPI_Allreduce(&any, &any_all, 1, MPI_INT, MPI_MAX, world);
+  if (!any_all) return;
+  using VecD = Eigen::Matrix<double, D, 1>;
+  using MatD = Eigen::Matrix<double, D, D>;
+  double **x = atom->x;
+  double **vest = atom->vest;
+  const double *rho = atom->rho;
+  const int nlocal = atom->nlocal;
+  const auto xji_of = [&](int i, int j) {
+    VecD xji;
+    for (int a = 0; a < D; ++a) xji(a) = x[j][a] - x[i][a];
+    return xji;
+  };
+
+  // The interface normal of every local interface atom, towards the other materials: the
+  // kernel-weighted mean direction of its foreign neighbours.  (Where the interface meets a
+  // free surface it leans along the surface, and the interface point is approximate.)
+  if (static_cast<int>(interface_normal.size()) < nlocal * 3) interface_normal.resize(nlocal * 3);
+  for (int k = 0; k < nlocal * 3; ++k) interface_normal[k] = 0.0;
+  for (std::size_t p = 0; p < pair_count; ++p) {
+    const PairTerm &pair = pair_terms[p];
+    const int i = pair.i, j = pair.j;
+    if (material[i] == material[j]) continue;
+    const VecD xji = xji_of(i, j);
+    Eigen::Map<VecD>(&interface_normal[3 * i]) += (pair.w * volume[j]) * xji;
+    if (j < nlocal) Eigen::Map<VecD>(&interface_normal[3 * j]) -= (pair.w * volume[i]) * xji;
+  }
+  // The fronts of the own and the other materials along that normal, and the distance from
+  // the interface half-way between them.
+  if (static_cast<int>(interface_fronts.size()) < nlocal * 2) interface_fronts.resize(nlocal * 2);
+  for (int i = 0; i < nlocal; ++i) {
+    Eigen::Map<VecD> n(&interface_normal[3 * i]);
+    const double size = n.norm();
+    if (size > 0.0) n /= size;
+    interface_fronts[2 * i] = 0.0;
+    interface_fronts[2 * i + 1] = INFINITY;
+  }
+  const auto add_front = [&](int i, int j, const VecD &xji) {
+    const double along = Eigen::Map<const VecD>(&interface_normal[3 * i]).dot(xji);
+    if (material[i] == material[j])
+      interface_fronts[2 * i] = MAX(interface_fronts[2 * i], along);
+    else
+      interface_fronts[2 * i + 1] = MIN(interface_fronts[2 * i + 1], along);
+  };
+  for (std::size_t p = 0; p < pair_count; ++p) {
+    const PairTerm &pair = pair_terms[p];
+    const int i = pair.i, j = pair.j;
+    const bool i_interface = fix->state[i][FixDSPH::INTERFACE] == 1.0;
+    const bool j_interface = j < nlocal && fix->state[j][FixDSPH::INTERFACE] == 1.0;
+    if (!i_interface && !j_interface) continue;
+    const VecD xji = xji_of(i, j);
+    if (i_interface) add_front(i, j, xji);
+    if (j_interface) add_front(j, i, VecD(-xji));
+  }
+  for (int i = 0; i < nlocal + atom->nghost; ++i) interface_distance[i] = 0.0;
+  for (int ii = 0; ii < half_list->inum; ++ii) {
+    const int i = half_list->ilist[ii];
+    if (std::isfinite(interface_fronts[2 * i + 1]))
+      interface_distance[i] =
+          dsph::interface_distance(interface_fronts[2 * i], interface_fronts[2 * i + 1]);
+  }
+  // Ghosts need their owners' gradients and distances.
+  comm_stage = CommStage::GRADIENT;
+  comm->forward_comm(this, 10);
+  comm_stage = CommStage::STATE;
+
+  if (static_cast<int>(gap_sums.size()) < nlocal * 9) gap_sums.resize(nlocal * 9);
+  for (int k = 0; k < nlocal * 9; ++k) gap_sums[k] = 0.0;
+  const auto side_of = [&](int i) {
+    dsph::InterfaceSide<D> side;
+    for (int a = 0; a < D; ++a) {
+      side.velocity(a) = vest[i][a];
+      for (int b = 0; b < D; ++b) side.gradient(a, b) = velocity_gradient[i][3 * a + b];
+    }
+    side.impedance = rho[i] * sound_speed[i];
+    side.distance = interface_distance[i];
+    return side;
+  };
+  for (std::size_t p = 0; p < pair_count; ++p) {
+    const PairTerm &pair = pair_terms[p];
+    const int i = pair.i, j = pair.j;
+    if (material[i] == material[j] || pair.dw_over_r == 0.0) continue;
+    const bool i_own = own_material[i] != 0, j_own = j < nlocal && own_material[j] != 0;
+    if (!i_own && !j_own) continue;
+    const VecD xij = -xji_of(i, j);
+    const VecD grad_w = pair.dw_over_r * xij;    // grad_i W_ij = -grad_j W_ji
+    const dsph::InterfaceSide<D> side_i = side_of(i), side_j = side_of(j);
+    if (i_own) {
+      const VecD gap = dsph::interface_gap<D>(side_i, side_j, VecD(-xij));
+      Eigen::Map<MatD> into(&gap_sums[9 * i]);
+      into.noalias() += (volume[j] * grad_w) * gap.transpose();
+    }
+    if (j_own) {
+      const VecD gap = dsph::interface_gap<D>(side_j, side_i, xij);
+      Eigen::Map<MatD> into(&gap_sums[9 * j]);
+      into.noalias() -= (volume[i] * grad_w) * gap.transpose();
+    }
+  }
+  if constexpr (Sum::Set::kMoment) {    // isph has no own-material gradients
+    for (int ii = 0; ii < half_list->inum; ++ii) {
+      const int i = half_list->ilist[ii];
+      if (!own_material[i]) continue;
+      const MatD moment = sums[i].same.moment + sums[i].foreign.moment;
+      if (!dsph::is_solvable<D>(moment, sums[i].same.count + sums[i].foreign.count)) continue;
+      // The sums hold grad(a, c) = d v_c / d x_a; L is its transpose.
+      const MatD correction = moment.inverse() * Eigen::Map<const MatD>(&gap_sums[9 * i]);
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
+      L.template topLeftCorner<D, D>() += correction.transpose();
+    }
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 int PairDSPH::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/, int * /*pbc*/)
@@ -827,6 +985,13 @@ int PairDSPH::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/
   int m = 0;
   if (comm_stage == CommStage::VOLUME) {
     for (int k = 0; k < n; ++k) buf[m++] = volume[list_[k]];
+    return m;
+  }
+  if (comm_stage == CommStage::GRADIENT) {
+    for (int k = 0; k < n; ++k) {
+      for (int c = 0; c < 9; ++c) buf[m++] = velocity_gradient[list_[k]][c];
+      buf[m++] = interface_distance[list_[k]];
+    }
     return m;
   }
   for (int k = 0; k < n; ++k) {
@@ -847,6 +1012,13 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; ++i) volume[i] = buf[m++];
     return;
   }
+  if (comm_stage == CommStage::GRADIENT) {
+    for (int i = first; i < first + n; ++i) {
+      for (int c = 0; c < 9; ++c) velocity_gradient[i][c] = buf[m++];
+      interface_distance[i] = buf[m++];
+    }
+    return;
+  }
   for (int i = first; i < first + n; ++i) {
     atom->rho[i] = buf[m++];
     for (int a = 0; a < 3; ++a) atom->vest[i][a] = buf[m++];
@@ -858,7 +1030,10 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
 
 double PairDSPH::memory_usage()
 {
-  double bytes = static_cast<double>(nmax) * (sizeof(int) + 17 * sizeof(double));
+  double bytes = static_cast<double>(nmax) * (sizeof(int) + 27 * sizeof(double) + sizeof(int));
+  bytes += static_cast<double>(gap_sums.capacity() + interface_normal.capacity() +
+                               interface_fronts.capacity()) *
+      sizeof(double);
   std::apply(
       [&](const auto &...sums) {
         ((bytes += static_cast<double>(sums.capacity()) * sizeof(sums[0])), ...);

@@ -58,6 +58,7 @@ class PairDSPH : public Pair {
   bool summation;
   bool stress_product;    // stress_form product: (sigma_i + sigma_j) / (rho_i rho_j)
   bool pressure_only;     // no deviatoric or artificial stress anywhere (set in init_style)
+  bool interface_velocity;    // DSPH gradients see the interface velocity of foreign pairs
   double viscosity_alpha, viscosity_beta;
   double artificial_stress_epsilon;
   double xsph_epsilon;
@@ -80,7 +81,7 @@ class PairDSPH : public Pair {
   bigint pair_terms_step;     // the step they were built in
   // What a forward communication carries: the state ghosts need for the forces (rho, vest,
   // deviatoric stress) or, inside sum_density(), the volumes.
-  enum class CommStage { STATE, VOLUME };
+  enum class CommStage { STATE, VOLUME, GRADIENT };
   CommStage comm_stage = CommStage::STATE;
   int nmax;
   int *material;               // per atom (local + ghost): material index
@@ -91,11 +92,17 @@ class PairDSPH : public Pair {
   double **stress_over_rho;    // sigma / rho, 6 symmetric components
   double **artificial;         // artificial stress R, 6 symmetric components
   double *summed_density;      // sum_density() result before it replaces rho
+  double **velocity_gradient;    // L(a, b) = d v_a / d x_b, row-major 3 x 3
+  int *own_material;             // 1 where L is DSPH's own-material gradient
+  double *interface_distance;    // of interface atoms from the interface (0 elsewhere)
+  std::vector<double> gap_sums;    // per local atom: the interface-velocity sums (D x D)
+  std::vector<double> interface_normal;    // per local atom (3), towards other materials
+  std::vector<double> interface_fronts;    // per local atom: own front, other front
   // Per local atom: the operator sums gathered over the half list, one vector for each
   // kind (dimension, fields, sums) the styles use.
   template <int D>
   using OperatorSumsOfDimension =
-      std::tuple<std::vector<dsph::ParticleSums<D, D, dsph::kIsphSums>>,
+      std::tuple<std::vector<dsph::ParticleSums<D, D, dsph::kGradientSums>>,
                  std::vector<dsph::ParticleSums<D, D, dsph::kCorrectedGradientSums>>,
                  std::vector<dsph::ParticleSums<D, 1, dsph::kValueSums>>,
                  std::vector<dsph::ParticleSums<D, 1, dsph::kWeightSum>>,
@@ -111,6 +118,8 @@ class PairDSPH : public Pair {
   void build_pair_terms();
   template <class Visit> void build_pair_terms(Visit &&visit);
   template <int D, unsigned Sums> void compute_in();
+  template <int D, class Sum>
+  void add_interface_velocity(const std::vector<Sum> &sums, bool any_own_material);
   template <int D> void sum_density_in();
   template <int D> void compute_summation_volumes(const dsph::CubicSplineKernel &kernel);
   template <int D, int NF, unsigned Sums>

@@ -72,8 +72,20 @@ double fix_global(LammpsSession& lmp, int index)
 // ---------------------------------------------------------------------------------------
 // (a) An imposed piecewise-linear velocity field across a bimaterial interface.
 
-// L of each type: v = v0 + L x, different on the two sides of y = 9.5.
+// L of each type: v = v0 + L x, different on the two sides of y = 9.5.  The field jumps
+// there (the two sides separate and slide): what the operator alone gives is tested with
+// interface_velocity no, which leaves DSPH's own-material gradient as it is.
 constexpr double kL[3][2][2] = {{{0.0, 0.0}, {0.0, 0.0}}, {{0.3, -0.1}, {0.05, 0.2}}, {{-0.5, 0.4}, {0.25, -0.15}}};
+const char* const kJumpingField =
+    "variable vx atom (type==1)*(0.2+0.3*x-0.1*y)+(type==2)*(1.0-0.5*x+0.4*y)\n"
+    "variable vy atom (type==1)*(-0.4+0.05*x+0.2*y)+(type==2)*(0.3+0.25*x-0.15*y)\n";
+// A bonded interface: the field is continuous at y = 9.5 and kinks there (type 2 is type 1
+// plus (y - 9.5) (0.5, -0.3)), as in a wave crossing two bonded materials.
+constexpr double kBondedL[3][2][2] = {
+    {{0.0, 0.0}, {0.0, 0.0}}, {{0.3, -0.1}, {0.05, 0.2}}, {{0.3, 0.4}, {0.05, -0.1}}};
+const char* const kBondedField =
+    "variable vx atom 0.2+0.3*x-0.1*y+(type==2)*0.5*(y-9.5)\n"
+    "variable vy atom -0.4+0.05*x+0.2*y-(type==2)*0.3*(y-9.5)\n";
 
 struct StrainRateErrors {
   double worst_interface = 0.0;  // max |D - D_exact| / |D_exact| over interface particles
@@ -82,22 +94,22 @@ struct StrainRateErrors {
   double interface_count_output = 0.0;
 };
 
-StrainRateErrors strain_rate_errors(const std::string& method)
+StrainRateErrors strain_rate_errors(const std::string& method, const std::string& options = " interface_velocity no",
+                                    const char* field = kJumpingField, const double (*exact_L)[2][2] = kL,
+                                    double jitter = 0.2, double edge = 0.0)
 {
   LammpsSession lmp;
-  const std::string setup = dsph_test::two_layer_block(0.2, 2.0, 1.0) + "pair_style dsph 2.6 interface " + method +
-                            "\npair_coeff * * " + materials_file() +
-                            " heavy light\nfix int all dsph\n"
-                            "variable vx atom (type==1)*(0.2+0.3*x-0.1*y)+(type==2)*(1.0-0.5*x+0.4*y)\n"
-                            "variable vy atom (type==1)*(-0.4+0.05*x+0.2*y)+(type==2)*(0.3+0.25*x-0.15*y)\n"
-                            "velocity all set v_vx v_vy 0.0 units box\ntimestep 0.001\nrun 0\n";
+  const std::string setup = dsph_test::two_layer_block(jitter, 2.0, 1.0) + "pair_style dsph 2.6 interface " + method +
+                            options + "\npair_coeff * * " + materials_file() + " heavy light\nfix int all dsph\n" +
+                            field + "velocity all set v_vx v_vy 0.0 units box\ntimestep 0.001\nrun 0\n";
   EXPECT_EQ(lmp.command(setup), "");
   StrainRateErrors errors;
   errors.interface_count_output = fix_global(lmp, 0);
   for (const auto& r : records(lmp)) {
     if (r.values[kFix + kInterface] != 1.0) continue;
+    if (edge > 0.0 && (r.values[kX] < edge || r.values[kX] > 19.0 - edge)) continue;
     ++errors.interfaces;
-    const auto& L = kL[r.type];
+    const auto& L = exact_L[r.type];
     const double exact[6] = {L[0][0], L[1][1], 0.0, 0.5 * (L[0][1] + L[1][0]), 0.0, 0.0};
     double diff = 0.0, size = 0.0;
     for (int c = 0; c < 6; ++c) {
@@ -121,6 +133,64 @@ TEST(PairDsphStrainRate, DsphIsExactAtInterfaceParticles)
   EXPECT_EQ(e.interface_count_output, e.interfaces);
   EXPECT_LT(e.worst_interface, 1e-10);
   EXPECT_LT(e.worst_drho, 1e-10);
+}
+
+// With the interface velocity (the default), a bonded interface keeps DSPH's exact strain
+// rate on both sides: the two sides' velocities meet at the interface points, so no gap.
+// Away from the free edges: where the interface meets a free surface, the interface normal
+// leans along it and the interface points are approximate (measured below); their gap
+// reaches one support further through the neighbours.
+TEST(PairDsphStrainRate, InterfaceVelocityKeepsTheBondedKinkExact)
+{
+  const StrainRateErrors edges = strain_rate_errors("dsph", "", kBondedField, kBondedL, 0.0);
+  EXPECT_LT(edges.worst_interface, 0.1);
+  std::printf("measured: dsph bonded kink with the free edges, strain-rate error %.3g\n", edges.worst_interface);
+  for (const char* method : {"dsph", "adaptive"}) {
+    const StrainRateErrors e = strain_rate_errors(method, "", kBondedField, kBondedL, 0.0, 5.5);
+    EXPECT_GT(e.interfaces, 25) << method;
+    EXPECT_LT(e.worst_interface, 1e-10) << method;
+    EXPECT_LT(e.worst_drho, 1e-10) << method;
+    std::printf("measured: %s bonded kink, interface strain-rate error %.3g, drho %.3g\n", method, e.worst_interface,
+                e.worst_drho);
+  }
+  // CSPM smears the kink (what DSPH is for).
+  const StrainRateErrors cspm = strain_rate_errors("cspm", "", kBondedField, kBondedL, 0.0);
+  EXPECT_GT(cspm.worst_interface, 0.05);
+  std::printf("measured: cspm bonded kink, interface strain-rate error %.3g\n", cspm.worst_interface);
+}
+
+// Two materials moving into each other at uniform speeds: DSPH's own-material gradient
+// sees nothing (each side is rigid), the interface velocity sees the compression, shared
+// as in an acoustic Riemann problem: the side of lower impedance Z = rho c takes more of it,
+// tr L_light / tr L_heavy = Z_heavy / Z_light on the mirror-symmetric lattice.
+TEST(PairDsphStrainRate, InterfaceVelocitySeesMaterialsMovingIntoEachOther)
+{
+  const char* field = "variable vx atom 0.0\nvariable vy atom 0.1-(type==2)*0.2\n";
+  auto divergences = [&](const std::string& options, double& heavy, double& light, double& ratio_expected) {
+    LammpsSession lmp;
+    EXPECT_EQ(lmp.command(dsph_test::two_layer_block(0.0, 2.0, 1.0) + "pair_style dsph 2.6 interface dsph" + options +
+                          "\npair_coeff * * " + materials_file() + " heavy light\nfix int all dsph\n" + field +
+                          "velocity all set v_vx v_vy 0.0 units box\ntimestep 0.001\nrun 0\n"),
+              "");
+    heavy = light = 0.0;
+    for (const auto& r : records(lmp)) {
+      const double x = r.values[kX], y = r.values[kX + 1];
+      if (x < 4.0 || x > 15.0 || std::fabs(y - 9.5) > 0.6) continue;  // the two rows at the interface
+      (r.type == 1 ? heavy : light) = -r.values[kDrho] / r.values[kRho];
+    }
+    // At rest both Tait fluids of the test file have rho = rho0 and c = c0 = 10.
+    const double z_heavy = 2.0 * 10.0, z_light = 1.0 * 10.0;
+    ratio_expected = z_heavy / z_light;
+  };
+  double heavy, light, ratio;
+  divergences(" interface_velocity no", heavy, light, ratio);
+  EXPECT_LT(std::fabs(heavy) + std::fabs(light), 1e-12);
+  divergences("", heavy, light, ratio);
+  EXPECT_LT(heavy, -1e-3);
+  EXPECT_LT(light, -1e-3);
+  EXPECT_NEAR(light / heavy, ratio, 1e-10 * ratio);
+  std::printf("measured: tr L at the interface rows, heavy %.6g light %.6g (ratio %.12g, Z ratio %.12g)\n", heavy,
+              light, light / heavy, ratio);
 }
 
 TEST(PairDsphStrainRate, IsphAndCspmAreWrongByMoreThanFivePercentAtInterfaceParticles)
@@ -660,6 +730,7 @@ TEST(PairDsphErrors, NotASubStyleOfHybrid)
 
 // interface adaptive picks DSPH where the velocity is discontinuous in gradient: exact
 // here too (on one material it equals CSPM: PairDsphSingleMaterial).
+// The operator alone (interface_velocity no) on the jumping field.
 TEST(PairDsphAdaptive, ExactStrainRateAcrossTheInterface)
 {
   const StrainRateErrors e = strain_rate_errors("adaptive");

@@ -1,0 +1,79 @@
+// The interface velocity between two materials, for the velocity gradient of DSPH in a
+// simulation.  Independent of LAMMPS; pair dsph calls it for every pair of different
+// materials.
+//
+// Why: DSPH's velocity gradient at an interface particle i (x_k = x_j) is CSPM over i's own
+// material S_i.  It keeps the jump of the strain rate across a bonded interface sharp, but
+// it does not see the relative motion of the two materials at all: when they move into
+// each other, the density of i (continuity) does not rise and nothing but the pair force
+// resists the interpenetration.  In an impact this is unstable (docs/choices.md, "Interface
+// dynamics").
+//
+// What: for a pair (i, j) of different materials, each side's velocity is extrapolated to
+// the interface point between them with its own velocity gradient,
+//   v_i^L = v_i + theta_i L_i (x_j - x_i),   v_j^R = v_j + theta_j L_j (x_i - x_j),
+// with theta_i = d_i / (d_i + d_j) placing the interface point on the segment, d the
+// particles' distances from the interface (interface_distance() below; 1/2 and 1/2 for
+// the two rows next to a planar interface on a regular lattice, 3/2 and 1/2 one row on).  Their impedance-weighted mean, the velocity of the
+// acoustic Riemann problem between the two states without the traction term,
+//   v*_ij = (Z_i v_i^L + Z_j v_j^R) / (Z_i + Z_j),   Z = rho c,
+// is the velocity of the interface point.  The gradient of i then takes the foreign pairs
+// as interface points of known velocity:
+//   grad v_i = M(N_i)^-1 [ dg(S_i) + sum_{j in D_i} grad_i W_ij V_j ((v*_ij - v_i) / theta_i)^T ]
+//            = G_i + M(N_i)^-1 sum_{j in D_i} grad_i W_ij V_j (gap_ij)^T,
+//   gap_ij = (v*_ij - v_i^L) / theta_i = Z_j (v_j^R - v_i^L) / ((Z_i + Z_j) theta_i),
+// with G_i DSPH's own-material gradient (the second line follows from M(N) = M(S) + M(D)).
+// Where both materials' fields are linear up to a bonded interface, v_i^L = v_j^R and the
+// gap is zero: the gradient is DSPH's, exact on each side.  Where the materials move into or
+// away from each other, the gap is their relative velocity at the interface, shared by the
+// impedances as in a Riemann problem (the softer side takes more of the compression).
+#pragma once
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace dsph {
+
+// The state of one side of an interface pair: its velocity, velocity gradient
+// (L(a, b) = d v_a / d x_b), impedance rho c and distance from the interface.
+template <int D>
+struct InterfaceSide {
+  Eigen::Matrix<double, D, 1> velocity;
+  Eigen::Matrix<double, D, D> gradient;
+  double impedance;
+  double distance;
+};
+
+// The distance of an interface particle from the interface: half-way between the front of
+// its own material and the front of the others along its interface normal n (unit,
+// towards the other materials), own_front = max over own neighbours (i included) of
+// n . (x_k - x_i) and other_front = min over foreign neighbours of n . (x_j - x_i).  Exact
+// for a planar interface between regular lattices of either spacing.
+inline double interface_distance(double own_front, double other_front)
+{
+  return 0.5 * (own_front + other_front);
+}
+
+// gap_ij of side i against side j (above), xji = x_j - x_i.  Zero when both impedances are
+// zero (no sound speed on either side: nothing to share).
+template <int D>
+Eigen::Matrix<double, D, 1> interface_gap(const InterfaceSide<D>& i, const InterfaceSide<D>& j,
+                                          const Eigen::Matrix<double, D, 1>& xji)
+{
+  using Vec = Eigen::Matrix<double, D, 1>;
+  // Far-fetched distances (a particle passed into the other material) fall back to the
+  // midpoint; the point stays at least a tenth of the way from either particle.
+  const double distances = i.distance + j.distance;
+  const double theta_i =
+      distances > 0.0 && i.distance > 0.0 && j.distance > 0.0
+          ? std::fmin(0.9, std::fmax(0.1, i.distance / distances))
+          : 0.5;
+  const double theta_j = 1.0 - theta_i;
+  const double impedances = i.impedance + j.impedance;
+  if (!(impedances > 0.0)) return Vec::Zero();
+  const Vec vi = i.velocity + theta_i * (i.gradient * xji);
+  const Vec vj = j.velocity - theta_j * (j.gradient * xji);
+  return (j.impedance / (impedances * theta_i)) * (vj - vi);
+}
+
+}  // namespace dsph

@@ -119,18 +119,21 @@ void FixDSPH::setup_pre_force(int /*vflag*/)
       for (int a = 0; a < 3; ++a) vest[i][a] = v[i][a];
       end[PENDING_ENERGY] = 0.0;
     }
-    // The set-up forces see the energy the last forces saw: without the half-step work
+    // The set-up forces see the energy the last forces saw: without the half step of work
     // final_integrate added after them (setup() adds it back).
     esph[i] -= end[PENDING_ENERGY];
   }
+  // The strain rate, spin and interface flags of the state as it is (outputs; the state
+  // advances only in pre_force).
+  pair->compute_velocity_gradient();
 }
 
 /* ----------------------------------------------------------------------
-   Velocity Verlet for x and v (velocity estimate vest as in fix sph); density (with
-   density continuity; summation replaces it in pre_force), energy and deviatoric stress
-   advance over the full step with the rates of the last force evaluation.  Those rates
-   depend only on the saved state, so a restart recomputes them (to round-off: the pair's
-   sums follow the atom order, which LAMMPS re-sorts at the start of a run).
+   Velocity Verlet for x and v (velocity estimate vest as in fix sph, for the pair's
+   viscosity and work).  The internal energy takes the work of each force evaluation half
+   in the step after it and half at the end of the step of it (final_integrate), as the
+   velocity takes the accelerations: at the end of a step the kinetic and internal energies
+   account for the same forces.
 ------------------------------------------------------------------------- */
 
 void FixDSPH::initial_integrate(int /*vflag*/)
@@ -139,8 +142,6 @@ void FixDSPH::initial_integrate(int /*vflag*/)
   double **v = atom->v;
   double **f = atom->f;
   double **vest = atom->vest;
-  double *rho = atom->rho;
-  const double *drho = atom->drho;
   double *esph = atom->esph;
   const double *desph = atom->desph;
   const double *mass = atom->mass;
@@ -149,6 +150,55 @@ void FixDSPH::initial_integrate(int /*vflag*/)
   const double dt = update->dt;
   const double dtf = 0.5 * dt * force->ftm2v;
 
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / mass[type[i]];
+    esph[i] += 0.5 * dt * (desph[i] - work_correction(i, dtfm));
+    for (int a = 0; a < 3; ++a) {
+      v[i][a] += dtfm * f[i][a];
+      vest[i][a] = v[i][a] + dtfm * f[i][a];
+      x[i][a] += dt * (v[i][a] + state[i][XSPH + a]);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   The pair's work over a half kick is its force times the mean velocity of the kick,
+   v + dtfm f / 2; its energy rates desph use the velocity estimate vest instead.  What
+   the difference adds to atom i's energy makes the sum of the energies change by exactly
+   minus the pair forces' work on the velocities: kinetic plus internal energy is
+   conserved to round-off by the time integration, not only by the pair terms.
+------------------------------------------------------------------------- */
+
+double FixDSPH::work_correction(int i, double dtfm) const
+{
+  const double *fp = pair->pair_force_on(i);
+  const double *v = atom->v[i], *f = atom->f[i], *vest = atom->vest[i];
+  double correction = 0.0;
+  for (int a = 0; a < 3; ++a) correction += fp[a] * (v[a] + 0.5 * dtfm * f[a] - vest[a]);
+  return correction;
+}
+
+/* ----------------------------------------------------------------------
+   Density (continuity) and deviatoric stress advance over the step with the velocity
+   gradient of the half-step velocities at the new positions, as leapfrog advances the
+   positions: taken from the velocity of a whole step earlier (the rates of the last
+   force evaluation), an undamped wave grows.  With density summation the density is
+   recomputed from the positions first.  Then the forces see the advanced state.
+------------------------------------------------------------------------- */
+
+void FixDSPH::pre_force(int /*vflag*/)
+{
+  pair->sum_density();
+  pair->compute_velocity_gradient();
+
+  double *rho = atom->rho;
+  const double *drho = atom->drho;
+  const double *esph = atom->esph;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const double dt = update->dt;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     double *s = state[i];
@@ -162,30 +212,12 @@ void FixDSPH::initial_integrate(int /*vflag*/)
       dsph::symmetric_to_voigt(deviatoric, s + STRESS);
     }
     rho[i] += dt * drho[i];    // drho = 0 with density summation
-    // The energy takes the work of each force half in the step it acts in and half in the
-    // next (final_integrate), as the velocity does: at the end of a step the kinetic and
-    // internal energies then account for the same forces.
-    esph[i] += 0.5 * dt * desph[i];
     if (!(rho[i] > 0.0) || !std::isfinite(rho[i]) || !std::isfinite(esph[i]))
       error->one(FLERR,
                  "Fix dsph: atom {} has density {} and energy {} at step {} (must be positive "
                  "and finite); reduce the time step (see f_{}[4])",
                  atom->tag[i], rho[i], esph[i], update->ntimestep, id);
-
-    const double dtfm = dtf / mass[type[i]];
-    for (int a = 0; a < 3; ++a) {
-      v[i][a] += dtfm * f[i][a];
-      vest[i][a] = v[i][a] + dtfm * f[i][a];
-      x[i][a] += dt * (v[i][a] + s[XSPH + a]);
-    }
   }
-}
-
-/* ---------------------------------------------------------------------- */
-
-void FixDSPH::pre_force(int /*vflag*/)
-{
-  pair->sum_density();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -205,8 +237,9 @@ void FixDSPH::final_integrate()
   for (int i = 0; i < atom->nlocal; ++i) {
     if (mask[i] & groupbit) {
       const double dtfm = dtf / mass[type[i]];
+      const double correction = work_correction(i, dtfm);
       for (int a = 0; a < 3; ++a) v[i][a] += dtfm * f[i][a];
-      end_velocity[i][PENDING_ENERGY] = half_dt * desph[i];
+      end_velocity[i][PENDING_ENERGY] = half_dt * (desph[i] - correction);
       esph[i] += end_velocity[i][PENDING_ENERGY];
     }
     for (int a = 0; a < 3; ++a) end_velocity[i][a] = v[i][a];

@@ -75,6 +75,7 @@ class FixDSPH : public Fix {
 
   void reduce_globals();
   void apply_stable_time_step();
+  double work_correction(int i, double dtfm) const;
 };
 
 }    // namespace LAMMPS_NS

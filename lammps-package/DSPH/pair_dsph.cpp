@@ -54,7 +54,7 @@ PairDSPH::PairDSPH(LAMMPS *lmp) :
     pair_terms_step(-1), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
     sound_speed(nullptr), inverse_density(nullptr), stress_over_rho(nullptr), artificial(nullptr),
     summed_density(nullptr), velocity_gradient(nullptr), own_material(nullptr),
-    interface_distance(nullptr)
+    interface_distance(nullptr), pair_force(nullptr)
 {
   restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
   one_coeff = 1;
@@ -329,6 +329,7 @@ void PairDSPH::destroy_work_arrays()
   memory->destroy(velocity_gradient);
   memory->destroy(own_material);
   memory->destroy(interface_distance);
+  memory->destroy(pair_force);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -349,6 +350,7 @@ void PairDSPH::grow_work_arrays()
   memory->create(velocity_gradient, nmax, 9, "dsph:velocity_gradient");
   memory->create(own_material, nmax, "dsph:own_material");
   memory->create(interface_distance, nmax, "dsph:interface_distance");
+  memory->create(pair_force, nmax, 3, "dsph:pair_force");
 }
 
 /* ----------------------------------------------------------------------
@@ -371,23 +373,31 @@ void PairDSPH::point_volume(int i)
 }
 
 /* ----------------------------------------------------------------------
+   Material, volume, pressure and sound speed of atom i (what the velocity gradient needs:
+   the impedances of the interface velocity).
+------------------------------------------------------------------------- */
+
+void PairDSPH::point_eos(int i)
+{
+  point_volume(i);
+  const dsph::Material &mat = materials[material[i]];
+  const double specific_energy = atom->esph[i] / atom->mass[atom->type[i]];
+  try {
+    dsph::pressure_and_sound_speed(mat, atom->rho[i], specific_energy, pressure[i], sound_speed[i]);
+  } catch (const std::domain_error &e) {
+    error->one(FLERR, "Pair style dsph: atom {} (material {}) at step {}: {}", atom->tag[i],
+               mat.name, update->ntimestep, e.what());
+  }
+}
+
+/* ----------------------------------------------------------------------
    Pointwise state of atom i: pressure and sound speed from the EOS, sigma / rho^2 and the
    artificial stress.  Computed for ghosts too: cheaper than communicating them.
 ------------------------------------------------------------------------- */
 
 void PairDSPH::point_state(int i)
 {
-  point_volume(i);
-  const int itype = atom->type[i];
-  const dsph::Material &mat = materials[material[i]];
-  const double rho = atom->rho[i];
-  const double specific_energy = atom->esph[i] / atom->mass[itype];
-  try {
-    dsph::pressure_and_sound_speed(mat, rho, specific_energy, pressure[i], sound_speed[i]);
-  } catch (const std::domain_error &e) {
-    error->one(FLERR, "Pair style dsph: atom {} (material {}) at step {}: {}", atom->tag[i],
-               mat.name, update->ntimestep, e.what());
-  }
+  point_eos(i);
   if (pressure_only) {
     // sigma = -p I: the pair terms read only the first diagonal component.
     stress_over_rho[i][0] = -pressure[i] * inverse_density[i];
@@ -489,7 +499,8 @@ template <int D> void PairDSPH::sum_density_in()
       volume[i] = 1.0;
       summed_density[i] = mass[type[i]];
     }
-    auto &sums = gather_pair_sums<D, 1, dsph::kValueSums>(kernel, summed_density, 1, true);
+    auto &sums =
+        gather_pair_sums<D, 1, dsph::kValueSums>(kernel, summed_density, 1, !pair_terms_fresh());
     for (int ii = 0; ii < half_list->inum; ++ii) {
       const int i = half_list->ilist[ii];
       atom->rho[i] = sums[i].finish(dsph::Method::isph, Field(summed_density[i])).f(0);
@@ -582,7 +593,7 @@ template <int D> void PairDSPH::compute_summation_volumes(const dsph::CubicSplin
   // ignore compression altogether, and a continuity density filtered by them every step
   // drifts (measured in the shock tube).  The same pass finds the interface atoms.
   const auto &number_density =
-      gather_pair_sums<D, 1, dsph::kWeightSum>(kernel, summed_density, 1, true);
+      gather_pair_sums<D, 1, dsph::kWeightSum>(kernel, summed_density, 1, !pair_terms_fresh());
   interface_atoms.clear();
   for (int ii = 0; ii < half_list->inum; ++ii) {
     const int i = half_list->ilist[ii];
@@ -627,53 +638,150 @@ void PairDSPH::forward_volumes()
   comm_stage = CommStage::STATE;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   The velocity gradient of every local atom by the interface operator, from the current
+   velocities and positions: fix dsph calls it before each force evaluation (in a step,
+   with the half-step velocity at the new positions, so that density and stress advance as
+   leapfrog does) and in the set-up of a run (outputs only).  Writes the strain rate, spin,
+   interface and fallback columns of fix dsph and drho = -rho tr L (0 with summation).
+------------------------------------------------------------------------- */
 
-void PairDSPH::compute(int eflag, int vflag)
+void PairDSPH::compute_velocity_gradient()
 {
-  ev_init(eflag, vflag);
   grow_work_arrays();
-  // Ghosts need the owners' current density (summation in pre_force), velocity estimate
-  // (fix dsph may reset it in setup) and deviatoric stress (advanced by fix dsph).
-  comm->forward_comm(this);
-
+  // Ghosts need their owners' velocity and density (summed in pre_force just before; atom
+  // style sph communicates rho, esph and vest at the start of the step only).
+  comm_stage = CommStage::VELOCITY;
+  comm->forward_comm(this, 4);
+  comm_stage = CommStage::STATE;
   const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; ++i) point_state(i);
-  if (!pair_terms_current || pair_terms_step != update->ntimestep) build_pair_terms();
+  for (int i = 0; i < nall; ++i) point_eos(i);
+  if (!pair_terms_fresh()) build_pair_terms();
 
   // ISPH's velocity gradient needs only the difference sums; the normalised operators need
   // the corrected ones.
   const bool isph = interface_method == dsph::Method::isph;
   if (domain->dimension == 2) {
     if (isph)
-      compute_in<2, dsph::kGradientSums>();
+      velocity_gradient_in<2, dsph::kGradientSums>();
     else
-      compute_in<2, dsph::kCorrectedGradientSums>();
+      velocity_gradient_in<2, dsph::kCorrectedGradientSums>();
   } else {
     if (isph)
-      compute_in<3, dsph::kGradientSums>();
+      velocity_gradient_in<3, dsph::kGradientSums>();
     else
-      compute_in<3, dsph::kCorrectedGradientSums>();
+      velocity_gradient_in<3, dsph::kCorrectedGradientSums>();
   }
 }
 
-/* ----------------------------------------------------------------------
-   One pass over the half list: forces, energy rates, XSPH and the sums of the velocity
-   gradient, each pair evaluated once and written to both atoms (to local atoms only: a
-   newton-off list holds a pair with a ghost on both ranks).  The forces do not depend on
-   this step's velocity gradient, so both come from the same pass.  Then per atom: L by the
-   interface operator, strain rate, spin and density rate.
-------------------------------------------------------------------------- */
+/* ---------------------------------------------------------------------- */
 
-template <int D, unsigned Sums> void PairDSPH::compute_in()
+template <int D, unsigned Sums> void PairDSPH::velocity_gradient_in()
 {
   using Sum = dsph::ParticleSums<D, D, Sums>;
+  using VecD = Eigen::Matrix<double, D, 1>;
+  double **x = atom->x;
+  double **v = atom->v;
+  const double *rho = atom->rho;
+  double *drho = atom->drho;
+  const dsph::CubicSplineKernel kernel(D, smoothing_length());
+  auto &sums = gather_pair_sums<D, D, Sums>(kernel, v[0], 3, false);
+  const auto velocity_of = [&](int j) {
+    return VecD(Eigen::Map<const VecD>(v[j]));
+  };
+
+  // L(a, b) = d v_a / d x_b by the interface operator.
+  const dsph::ParticleView view{x[0], volume, material, nullptr};
+  int interfaces = 0, fallbacks = 0;
+  bool any_own_material = false;
+  for (int ii = 0; ii < half_list->inum; ++ii) {
+    const int i = half_list->ilist[ii];
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
+    L.setZero();
+    bool interface, fallback, own;
+    if (interface_method == dsph::Method::isph) {
+      // Galilean invariant: sum (v_j - v_i) grad W V (the stock continuity form).  The
+      // static contract's sum v_j grad W V would give a body in uniform motion a density
+      // rate at its free surfaces.
+      L.template topLeftCorner<D, D>() = (sums[i].same.dg + sums[i].foreign.dg).transpose();
+      interface = sums[i].foreign.count > 0;
+      fallback = own = false;
+    } else if (interface_method == dsph::Method::adaptive && sums[i].foreign.count > 0) {
+      // The adaptive choice needs the neighbours again (the own-material model fit).
+      const int jnum = gather_candidates(i);
+      const dsph::VelocityGradient gradient = dsph::approximate_velocity_gradient(
+          kernel, interface_method, view, v[0], i, candidates.data(), jnum, -1, jump_threshold);
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) L(a, b) = gradient.L[a][b];
+      interface = gradient.interface;
+      fallback = gradient.fallback;
+      own = gradient.own_material;
+    } else {
+      const dsph::FieldsResult<D, D> gradient = sums[i].finish(interface_method, velocity_of(i));
+      // grad(a, c) = d v_c / d x_a, so L = grad^T.
+      L.template topLeftCorner<D, D>() = gradient.grad.transpose();
+      interface = gradient.interface;
+      fallback = gradient.fallback;
+      own = gradient.own_material;
+    }
+    own_material[i] = own;
+    any_own_material = any_own_material || own;
+    fix->state[i][FixDSPH::INTERFACE] = interface ? 1.0 : 0.0;
+    fix->state[i][FixDSPH::FALLBACK] = fallback ? 1.0 : 0.0;
+    interfaces += interface;
+    fallbacks += fallback;
+  }
+  if (interface_velocity) add_interface_velocity<D, Sum>(sums, any_own_material);
+
+  // Strain rate, spin and density rate.
+  double max_strain_rate = 0.0;
+  for (int ii = 0; ii < half_list->inum; ++ii) {
+    const int i = half_list->ilist[ii];
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
+    const Eigen::Matrix3d Dij = 0.5 * (L + L.transpose());
+    double *state = fix->state[i];
+    dsph::symmetric_to_voigt(Dij, state + FixDSPH::STRAIN_RATE);
+    dsph::skew_to_components(0.5 * (L - L.transpose()), state + FixDSPH::SPIN);
+    drho[i] = summation ? 0.0 : -rho[i] * L.trace();
+    max_strain_rate = MAX(max_strain_rate, dsph::strain_rate_norm(Dij));
+  }
+  fix->interface_count = interfaces;
+  fix->fallback_count = fallbacks;
+  fix->max_strain_rate = max_strain_rate;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairDSPH::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_work_arrays();
+  // Ghosts need the owners' current density (continuity or summation in pre_force),
+  // velocity estimate (fix dsph may reset it in setup) and deviatoric stress.
+  comm->forward_comm(this);
+
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; ++i) point_state(i);
+  if (!pair_terms_fresh()) build_pair_terms();
+  if (domain->dimension == 2)
+    compute_in<2>();
+  else
+    compute_in<3>();
+}
+
+/* ----------------------------------------------------------------------
+   One pass over the half list: forces, energy rates and XSPH, each pair evaluated once and
+   written to both atoms (to local atoms only: a newton-off list holds a pair with a ghost
+   on both ranks).
+------------------------------------------------------------------------- */
+
+template <int D> void PairDSPH::compute_in()
+{
   using VecD = Eigen::Matrix<double, D, 1>;
   double **x = atom->x;
   double **f = atom->f;
   double **vest = atom->vest;
   const double *rho = atom->rho;
-  double *drho = atom->drho;
   double *desph = atom->desph;
   const double *mass = atom->mass;
   const int *type = atom->type;
@@ -683,14 +791,10 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
   const bool xsph = xsph_epsilon > 0.0;
   const bool artificial_stress = artificial_stress_epsilon > 0.0;
 
-  auto &sums = std::get<std::vector<Sum>>(pair_sums);
-  if (static_cast<int>(sums.size()) < nlocal) sums.resize(nlocal);
   const auto velocity_of = [&](int j) {
     return VecD(Eigen::Map<const VecD>(vest[j]));
   };
-  const double w0 = kernel.value(0.0);
   for (int i = 0; i < nlocal; ++i) {
-    sums[i].reset(w0 * volume[i], velocity_of(i));
     double *xsph_i = fix->state[i] + FixDSPH::XSPH;
     xsph_i[0] = xsph_i[1] = xsph_i[2] = 0.0;
   }
@@ -705,9 +809,13 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
   int current = -1;
   VecD force_current = VecD::Zero();
   double desph_current = 0.0;
+  for (int i = 0; i < nlocal; ++i) pair_force[i][0] = pair_force[i][1] = pair_force[i][2] = 0.0;
   const auto store_current = [&]() {
     if (current < 0) return;
-    for (int a = 0; a < D; ++a) f[current][a] += force_current(a);
+    for (int a = 0; a < D; ++a) {
+      f[current][a] += force_current(a);
+      pair_force[current][a] += force_current(a);
+    }
     desph[current] += desph_current;
   };
   for (std::size_t p = 0; p < pair_count; ++p) {
@@ -719,18 +827,15 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
       force_current.setZero();
       desph_current = 0.0;
     }
+    // Coincident particles exert no force on each other.
+    if (pair.dw_over_r == 0.0) continue;
     const bool j_local = j < nlocal;
     VecD xij;
     for (int a = 0; a < D; ++a) xij(a) = x[i][a] - x[j][a];
     const VecD grad_w = pair.dw_over_r * xij;
-    const VecD vi = velocity_of(i), vj = velocity_of(j);
-    dsph::add_pair<D, D, Sums>(sums[i], j_local ? &sums[j] : nullptr, material[i] == material[j],
-                               pair.w, grad_w, xij, volume[i], volume[j], vi, vj);
-    // Coincident particles exert no force on each other.
-    if (pair.dw_over_r == 0.0) continue;
+    const VecD vij = velocity_of(i) - velocity_of(j);
 
     const double mi = mass[type[i]], mj = mass[type[j]];
-    const VecD vij = vi - vj;
     const double viscosity = dsph::monaghan_viscosity(
         viscosity_alpha, viscosity_beta, cutoff, vij.dot(xij), xij.squaredNorm(),
         0.5 * (sound_speed[i] + sound_speed[j]), 0.5 * (rho[i] + rho[j]));
@@ -764,7 +869,10 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
     force_current += force;
     desph_current -= energy_rate;
     if (j_local) {
-      for (int a = 0; a < D; ++a) f[j][a] -= force(a);
+      for (int a = 0; a < D; ++a) {
+        f[j][a] -= force(a);
+        pair_force[j][a] -= force(a);
+      }
       desph[j] -= energy_rate;
     }
     if (xsph) {
@@ -785,72 +893,16 @@ template <int D, unsigned Sums> void PairDSPH::compute_in()
   store_current();
   pair_terms_current = false;    // positions move before the next use
 
-  // Velocity gradient by the interface operator, L(a, b) = d v_a / d x_b.
-  const dsph::ParticleView view{x[0], volume, material, nullptr};
-  int interfaces = 0, fallbacks = 0;
-  bool any_own_material = false;
-  for (int ii = 0; ii < half_list->inum; ++ii) {
-    const int i = half_list->ilist[ii];
-    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
-    L.setZero();
-    bool interface, fallback, own;
-    if (interface_method == dsph::Method::isph) {
-      // Galilean invariant: sum (v_j - v_i) grad W V (the stock continuity form).  The
-      // static contract's sum v_j grad W V would give a body in uniform motion a density
-      // rate at its free surfaces.
-      L.template topLeftCorner<D, D>() = (sums[i].same.dg + sums[i].foreign.dg).transpose();
-      interface = sums[i].foreign.count > 0;
-      fallback = own = false;
-    } else if (interface_method == dsph::Method::adaptive && sums[i].foreign.count > 0) {
-      // The adaptive choice needs the neighbours again (the own-material model fit).
-      const int jnum = gather_candidates(i);
-      const dsph::VelocityGradient gradient = dsph::approximate_velocity_gradient(
-          kernel, interface_method, view, vest[0], i, candidates.data(), jnum, -1, jump_threshold);
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) L(a, b) = gradient.L[a][b];
-      interface = gradient.interface;
-      fallback = gradient.fallback;
-      own = gradient.own_material;
-    } else {
-      const dsph::FieldsResult<D, D> gradient = sums[i].finish(interface_method, velocity_of(i));
-      // grad(a, c) = d v_c / d x_a, so L = grad^T.
-      L.template topLeftCorner<D, D>() = gradient.grad.transpose();
-      interface = gradient.interface;
-      fallback = gradient.fallback;
-      own = gradient.own_material;
-    }
-    own_material[i] = own;
-    any_own_material = any_own_material || own;
-    fix->state[i][FixDSPH::INTERFACE] = interface ? 1.0 : 0.0;
-    fix->state[i][FixDSPH::FALLBACK] = fallback ? 1.0 : 0.0;
-    interfaces += interface;
-    fallbacks += fallback;
-  }
-  if (interface_velocity) add_interface_velocity<D, Sum>(sums, any_own_material);
-
-  // Strain rate, spin and density rate.
-  double max_strain_rate = 0.0;
   double min_crossing_time = INFINITY;
   for (int ii = 0; ii < half_list->inum; ++ii) {
     const int i = half_list->ilist[ii];
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
-    const Eigen::Matrix3d Dij = 0.5 * (L + L.transpose());
-    double *state = fix->state[i];
-    dsph::symmetric_to_voigt(Dij, state + FixDSPH::STRAIN_RATE);
-    dsph::skew_to_components(0.5 * (L - L.transpose()), state + FixDSPH::SPIN);
-    drho[i] = summation ? 0.0 : -rho[i] * L.trace();
     if (xsph)
-      for (int a = 0; a < 3; ++a) state[FixDSPH::XSPH + a] *= xsph_epsilon;
-
-    max_strain_rate = MAX(max_strain_rate, dsph::strain_rate_norm(Dij));
+      for (int a = 0; a < 3; ++a) fix->state[i][FixDSPH::XSPH + a] *= xsph_epsilon;
     const double speed =
         std::sqrt(vest[i][0] * vest[i][0] + vest[i][1] * vest[i][1] + vest[i][2] * vest[i][2]);
     const double signal = sound_speed[i] + speed;
     if (signal > 0.0) min_crossing_time = MIN(min_crossing_time, h / signal);
   }
-  fix->interface_count = interfaces;
-  fix->fallback_count = fallbacks;
-  fix->max_strain_rate = max_strain_rate;
   fix->min_crossing_time = min_crossing_time;
 }
 
@@ -871,7 +923,7 @@ void PairDSPH::add_interface_velocity(const std::vector<Sum> &sums, bool any_own
   using VecD = Eigen::Matrix<double, D, 1>;
   using MatD = Eigen::Matrix<double, D, D>;
   double **x = atom->x;
-  double **vest = atom->vest;
+  double **v = atom->v;
   const double *rho = atom->rho;
   const int nlocal = atom->nlocal;
   const auto xji_of = [&](int i, int j) {
@@ -937,7 +989,7 @@ void PairDSPH::add_interface_velocity(const std::vector<Sum> &sums, bool any_own
   const auto side_of = [&](int i) {
     dsph::InterfaceSide<D> side;
     for (int a = 0; a < D; ++a) {
-      side.velocity(a) = vest[i][a];
+      side.velocity(a) = v[i][a];
       for (int b = 0; b < D; ++b) side.gradient(a, b) = velocity_gradient[i][3 * a + b];
     }
     side.impedance = rho[i] * sound_speed[i];
@@ -987,6 +1039,13 @@ int PairDSPH::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/
     for (int k = 0; k < n; ++k) buf[m++] = volume[list_[k]];
     return m;
   }
+  if (comm_stage == CommStage::VELOCITY) {
+    for (int k = 0; k < n; ++k) {
+      for (int a = 0; a < 3; ++a) buf[m++] = atom->v[list_[k]][a];
+      buf[m++] = atom->rho[list_[k]];
+    }
+    return m;
+  }
   if (comm_stage == CommStage::GRADIENT) {
     for (int k = 0; k < n; ++k) {
       for (int c = 0; c < 9; ++c) buf[m++] = velocity_gradient[list_[k]][c];
@@ -1012,6 +1071,13 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; ++i) volume[i] = buf[m++];
     return;
   }
+  if (comm_stage == CommStage::VELOCITY) {
+    for (int i = first; i < first + n; ++i) {
+      for (int a = 0; a < 3; ++a) atom->v[i][a] = buf[m++];
+      atom->rho[i] = buf[m++];
+    }
+    return;
+  }
   if (comm_stage == CommStage::GRADIENT) {
     for (int i = first; i < first + n; ++i) {
       for (int c = 0; c < 9; ++c) velocity_gradient[i][c] = buf[m++];
@@ -1030,7 +1096,7 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
 
 double PairDSPH::memory_usage()
 {
-  double bytes = static_cast<double>(nmax) * (sizeof(int) + 27 * sizeof(double) + sizeof(int));
+  double bytes = static_cast<double>(nmax) * (sizeof(int) + 30 * sizeof(double) + sizeof(int));
   bytes += static_cast<double>(gap_sums.capacity() + interface_normal.capacity() +
                                interface_fronts.capacity()) *
       sizeof(double);

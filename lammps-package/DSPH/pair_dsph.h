@@ -12,6 +12,7 @@ PairStyle(dsph,PairDSPH);
 #define LMP_PAIR_DSPH_H
 
 #include "pair.h"
+#include "update.h"
 
 #include "dsph_kernel.h"
 #include "dsph_materials.h"
@@ -43,6 +44,8 @@ class PairDSPH : public Pair {
   void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
 
+  // The velocity gradient from the current velocities (fix dsph's pre_force and set-up).
+  void compute_velocity_gradient();
   // Density by summation, for fix dsph's pre_force (no-op with density continuity).
   void sum_density();
   const dsph::Material &material_of_type(int itype) const
@@ -50,6 +53,9 @@ class PairDSPH : public Pair {
     return materials[type_material[itype]];
   }
   double smoothing_length() const { return 0.5 * cutoff; }
+  // This pair's force on local atom i in the last evaluation (the force whose work the
+  // energy rates desph account for; atom->f also holds other styles' forces).
+  const double *pair_force_on(int i) const { return pair_force[i]; }
 
  private:
   double cutoff;
@@ -79,9 +85,13 @@ class PairDSPH : public Pair {
   std::size_t pair_count;
   bool pair_terms_current;    // built from this step's positions and not yet used by compute
   bigint pair_terms_step;     // the step they were built in
+  bool pair_terms_fresh() const
+  {
+    return pair_terms_current && pair_terms_step == update->ntimestep;
+  }
   // What a forward communication carries: the state ghosts need for the forces (rho, vest,
   // deviatoric stress) or, inside sum_density(), the volumes.
-  enum class CommStage { STATE, VOLUME, GRADIENT };
+  enum class CommStage { STATE, VOLUME, VELOCITY, GRADIENT };
   CommStage comm_stage = CommStage::STATE;
   int nmax;
   int *material;               // per atom (local + ghost): material index
@@ -95,6 +105,7 @@ class PairDSPH : public Pair {
   double **velocity_gradient;    // L(a, b) = d v_a / d x_b, row-major 3 x 3
   int *own_material;             // 1 where L is DSPH's own-material gradient
   double *interface_distance;    // of interface atoms from the interface (0 elsewhere)
+  double **pair_force;           // per local atom: this pair's force
   std::vector<double> gap_sums;    // per local atom: the interface-velocity sums (D x D)
   std::vector<double> interface_normal;    // per local atom (3), towards other materials
   std::vector<double> interface_fronts;    // per local atom: own front, other front
@@ -117,7 +128,8 @@ class PairDSPH : public Pair {
   int gather_candidates(int i);
   void build_pair_terms();
   template <class Visit> void build_pair_terms(Visit &&visit);
-  template <int D, unsigned Sums> void compute_in();
+  template <int D> void compute_in();
+  template <int D, unsigned Sums> void velocity_gradient_in();
   template <int D, class Sum>
   void add_interface_velocity(const std::vector<Sum> &sums, bool any_own_material);
   template <int D> void sum_density_in();
@@ -127,6 +139,7 @@ class PairDSPH : public Pair {
   gather_pair_sums(const dsph::CubicSplineKernel &kernel, const double *field, int stride,
                    bool build);
   void point_volume(int i);
+  void point_eos(int i);
   void point_state(int i);
   void read_materials(const std::string &file, const std::vector<std::string> &names);
 };

@@ -1,0 +1,232 @@
+// Interface dynamics as a user runs it (lmp, mpirun): a reduced problem A of
+// examples/multilayer-impact (a tungsten rod at 800 m/s into a steel plate bonded on an
+// aluminium plate, 2D, at fix dsph's stable step) long past the moment the stress wave
+// crosses the bonded steel/aluminium interface, and the same run on 1 and 2 ranks.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "lmp_run.h"
+#include "lammps_test_support.h"
+#include "test_files.h"
+
+namespace {
+
+struct ThermoRow {
+  double step, time, ke, esum, etot, emin, tip_y, rod_vy;
+};
+
+// The thermo rows of examples/multilayer-impact/in.impact-2d (12 columns).
+std::vector<ThermoRow> thermo_rows(const std::string& output)
+{
+  std::vector<ThermoRow> rows;
+  std::istringstream in(output);
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.find("Step") != std::string::npos && line.find("c_esum") != std::string::npos) {
+      inside = true;
+      continue;
+    }
+    if (line.rfind("Loop time", 0) == 0 || line.rfind("Fix halt", 0) == 0) inside = false;
+    if (!inside) continue;
+    std::istringstream words(line);
+    std::vector<double> v;
+    double x;
+    while (words >> x) v.push_back(x);
+    if (v.size() == 12) rows.push_back({v[0], v[1], v[3], v[4], v[5], v[6], v[7], v[8]});
+  }
+  return rows;
+}
+
+dsph_test::RunResult run_reduced_a(int ranks, const std::string& name, const std::string& mode,
+                                   const std::string& t_end)
+{
+  const std::string dir = dsph_test::work_dir("lmp-interface-dynamics");
+  const std::string root = DSPH_SOURCE_DIR;
+  // 1 mm spacing: plates 15 x 5 particles each, rod 5 x 10.
+  const std::string script = "variable mode string " + mode +
+                             "\nvariable density string continuity\nvariable dx string 1.0e-3\n"
+                             "variable nx_plate string 15\nvariable ny_plate string 5\nvariable nx_rod string 5\n"
+                             "variable ny_rod string 10\nvariable t_end string " +
+                             t_end + "\nvariable thermo_every string 10\nvariable potentials string " + root +
+                             "/potentials\nvariable extra string \"viscosity 1.0 1.0 artificial_stress 0.3\"\n"
+                             "include " +
+                             root + "/examples/multilayer-impact/in.impact-2d\n";
+  return dsph_test::run_lmp(ranks, dir, name, script);
+}
+
+}  // namespace
+
+// The wave reaches the steel/aluminium interface about 2.4 us in (contact at 1.25 us, 5 mm
+// of steel at 4.6 km/s); the run goes on for more than 600 steps after that.  Total energy
+// (kinetic + internal) is conserved to round-off (fix dsph's compatible energy update), and
+// the internal energy of single atoms goes negative by no more than 1e-5 of the total
+// (measured 8e-6; isph and cspm reach 2e-3 on problem A).
+TEST(LmpInterfaceDynamics, ReducedImpactPastTheBondedInterfaceConservesEnergy)
+{
+  for (const char* mode : {"dsph", "adaptive"}) {
+    const auto run = run_reduced_a(1, std::string("impact-") + mode, mode, "50.0e-6");
+    ASSERT_EQ(run.status, 0) << run.output;
+    ASSERT_NE(run.output.find("Fix halt condition"), std::string::npos) << "did not reach t_end:\n" << run.output;
+    const auto rows = thermo_rows(run.output);
+    ASSERT_GT(rows.size(), 10u);
+    const double e0 = rows.front().etot;
+    double worst = 0.0, worst_after = 0.0, e_crossing = 0.0, steps_after_crossing = 0.0, emin = 0.0;
+    for (const auto& r : rows) {
+      worst = std::max(worst, std::fabs(r.etot - e0) / e0);
+      emin = std::min(emin, r.emin);
+      if (r.time > 2.4e-6 && steps_after_crossing == 0.0) {
+        steps_after_crossing = -r.step;
+        e_crossing = r.etot;
+      }
+      if (steps_after_crossing != 0.0) worst_after = std::max(worst_after, std::fabs(r.etot - e_crossing) / e0);
+    }
+    steps_after_crossing += rows.back().step;
+    std::printf("measured: reduced problem A, %s continuity: %.0f steps to t = %.3g s (%.0f after the wave crosses "
+                "the bonded interface), worst relative energy change %.3g (%.3g after the crossing), lowest esph %.3g "
+                "J (sum %.4g J), rod tip at y = %.4g m moving at %.4g m/s\n",
+                mode, rows.back().step, rows.back().time, steps_after_crossing, worst, worst_after, emin,
+                rows.back().esum,
+                rows.back().tip_y, rows.back().rod_vy);
+    EXPECT_GT(steps_after_crossing, 600.0) << mode;
+    EXPECT_LT(worst_after, 1e-10) << mode;
+    EXPECT_LT(worst, 1e-10) << mode;
+    EXPECT_GT(emin, -1e-5 * rows.back().esum) << mode;
+    // The rod is slowed down by the plates (it arrives at 800 m/s).
+    EXPECT_GT(rows.back().rod_vy, -750.0) << mode;
+  }
+}
+
+// 1 rank and 2 ranks give the same impact through the interface (global sums and the
+// rod's tip, 100 steps at the stable step, past contact and the crossing).
+TEST(LmpInterfaceDynamics, ReducedImpactOneAndTwoRanksAgree)
+{
+  std::vector<ThermoRow> last;
+  for (int ranks : {1, 2}) {
+    const auto run = run_reduced_a(ranks, "impact-np" + std::to_string(ranks), "dsph", "7.0e-6");
+    ASSERT_EQ(run.status, 0) << run.output;
+    const auto rows = thermo_rows(run.output);
+    ASSERT_GT(rows.size(), 5u);
+    last.push_back(rows.back());
+  }
+  const auto relative = [](double a, double b) { return std::fabs(a - b) / std::max(std::fabs(a), 1e-300); };
+  const double worst = std::max({relative(last[0].step, last[1].step), relative(last[0].time, last[1].time),
+                                 relative(last[0].ke, last[1].ke), relative(last[0].esum, last[1].esum),
+                                 relative(last[0].tip_y, last[1].tip_y), relative(last[0].rod_vy, last[1].rod_vy)});
+  std::printf("measured: reduced problem A, 1 rank vs 2 ranks at step %.0f, worst relative difference %.3g\n",
+              last[0].step, worst);
+  EXPECT_LT(worst, 1e-10);
+}
+
+// ---------------------------------------------------------------------------------------
+// Problem B of examples/wave-interface: a linear acoustic pulse (u0/c = 1e-3) from the
+// light into the heavy Tait fluid (4:1 density, equal sound speed, spacing 1), at the stable
+// step.  Transmitted and reflected stress against linear acoustics (T = 1.6, R = 0.6), each
+// divided by the same pulse run in the light fluid alone (the same distance travelled at
+// the same speed and resolution: the numerical attenuation cancels).
+
+namespace {
+
+// Column-averaged pressure perturbation p(x) of wave-final.dump (rows: type x y vx rho).
+std::map<long, double> pressure_by_column(const std::string& dump)
+{
+  std::map<long, std::pair<double, int>> sums;
+  for (const auto& row : dsph_test::read_dump_rows(dump)) {
+    const double rho0 = row[0] == 2.0 ? 4.0 : 1.0;
+    const double p = rho0 * 100.0 / 7.0 * (std::pow(row[4] / rho0, 7.0) - 1.0);
+    auto& s = sums[std::lround(row[1] * 1e3)];
+    s.first += p;
+    ++s.second;
+  }
+  std::map<long, double> out;
+  for (const auto& [key, s] : sums) out[key] = s.first / s.second;
+  return out;
+}
+
+double peak_in(const std::map<long, double>& p, double from, double to)
+{
+  double best = -INFINITY;
+  for (const auto& [key, value] : p)
+    if (key * 1e-3 > from && key * 1e-3 < to) best = std::max(best, value);
+  return best;
+}
+
+struct WaveRun {
+  double T, R, energy_change, ke_ratio;
+};
+
+WaveRun run_wave(const std::string& mode)
+{
+  const std::string root = DSPH_SOURCE_DIR;
+  double incident = 0.0;
+  WaveRun out{};
+  for (int single : {1, 0}) {
+    const std::string name = "wave-" + mode + (single ? "-reference" : "");
+    const std::string dir = dsph_test::work_dir("lmp-interface-dynamics/" + name);
+    const std::string script = "variable mode string " + mode + "\nvariable single string " +
+                               std::to_string(single) + "\nvariable out string " + dir +
+                               "\nvariable potentials string " + root + "/potentials" +
+                               "\nvariable extra string \"stress_form product\"\n"
+                               "include " +
+                               root + "/examples/wave-interface/in.wave-fluid\n";
+    std::remove((dir + "/wave-final.dump").c_str());
+    const auto run = dsph_test::run_lmp(1, dir, name, script);
+    EXPECT_EQ(run.status, 0) << run.output;
+    const auto p = pressure_by_column(dir + "/wave-final.dump");
+    if (single) {
+      incident = peak_in(p, 0.0, 300.0);
+      continue;
+    }
+    out.T = peak_in(p, 155.0, 300.0) / incident;
+    out.R = peak_in(p, 0.0, 145.0) / incident;
+    // The thermo rows of the run: step time ke esum etot de ...
+    std::istringstream in(run.output);
+    std::string line;
+    double first_ke = 0.0, last_ke = 0.0, last_de = 0.0;
+    bool inside = false;
+    while (std::getline(in, line)) {
+      if (line.find("v_de") != std::string::npos) {
+        inside = true;
+        continue;
+      }
+      if (line.rfind("Loop time", 0) == 0) inside = false;
+      if (!inside) continue;
+      std::istringstream words(line);
+      std::vector<double> v;
+      double x;
+      while (words >> x) v.push_back(x);
+      if (v.size() != 8) continue;
+      if (first_ke == 0.0) first_ke = v[2];
+      last_ke = v[2];
+      last_de = v[5];
+    }
+    out.energy_change = last_de;
+    out.ke_ratio = last_ke / first_ke;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(LmpInterfaceDynamics, PulseThroughADensityJumpTransmitsAndReflectsAsAcousticsSays)
+{
+  for (const char* mode : {"dsph", "adaptive"}) {
+    const WaveRun w = run_wave(mode);
+    std::printf("measured: problem B, %s continuity: T %.4f (theory 1.6, %+.2f %%), R %.4f (theory 0.6, %+.2f %%), "
+                "energy change %.3g, kinetic energy end/start %.4f\n",
+                mode, w.T, 100.0 * (w.T / 1.6 - 1.0), w.R, 100.0 * (w.R / 0.6 - 1.0), w.energy_change, w.ke_ratio);
+    EXPECT_NEAR(w.T, 1.6, 0.03 * 1.6) << mode;
+    EXPECT_NEAR(w.R, 0.6, 0.03 * 0.6) << mode;
+    EXPECT_LT(std::fabs(w.energy_change), 1e-10) << mode;
+    // The pulse neither grows nor is damped away (no viscosity; the kinetic energy of the
+    // transmitted and reflected pulses is Z-weighted: 0.36 + 1.6^2 / 4 = 1.0 of the incident).
+    EXPECT_NEAR(w.ke_ratio, 1.0, 0.05) << mode;
+  }
+}

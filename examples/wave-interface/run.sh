@@ -1,31 +1,50 @@
 #!/usr/bin/env bash
-# ./dsph run wave-interface: problem B, a linear acoustic pulse from the light into the heavy
-# Tait fluid (4:1 density, equal sound speed), every interface mode and both density modes,
-# stress_form product and viscosity 0.1 0, spacing 1; each against the same pulse in one
-# fluid (the reference).  Prints T and R against theory (1.6, 0.6) and the energy change.
+# ./dsph run wave-interface: stress pulses at normal incidence through bonded interfaces,
+# against impedance theory.  (a) the 4:1 Tait fluids of equal sound speed (problem B),
+# spacing 1 and 0.5, every interface mode with density continuity and, at spacing 1, with
+# summation; (b) copper into steel and steel into aluminium (metals.dsph, elastic), spacing
+# 0.5 and 0.25 mm.  Each run against the same pulse in its first material alone.  Writes
+# wave-interface.md (the table) and one plot per case and spacing.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 : "${DSPH_ROOT:?set DSPH_ROOT to the project root}"
 : "${DSPH_OUT:?set DSPH_OUT to the output folder}"
 cd "$DSPH_OUT"
-extra="stress_form product viscosity 0.1 0"
-echo "| interface | density | T (1.6) | R (0.6) | energy change | note |" > table.md
-echo "|---|---|---|---|---|---|" >> table.md
-for mode in isph cspm dsph adaptive; do
-  for density in continuity summation; do
-    for single in 0 1; do
-      tag=$mode-$density-$single
-      echo "problem B: interface $mode, density $density$([ $single = 1 ] && echo ', reference')"
-      "$DSPH_ROOT/dsph" lmp -screen none -in "$here/in.wave-fluid" -var mode "$mode" -var density "$density" \
-        -var single $single -var extra "$extra" -var out "$DSPH_OUT" -log "wave-$tag.log" > /dev/null 2>&1 ||
-        echo "  (stopped with an error, see its log)"
-      [ -f wave.dump ] && mv wave.dump "wave-$tag.dump"
+runs=()
+lmp_pair() {    # prefix input vars...
+  local prefix=$1 input=$2
+  shift 2
+  for single in 0 1; do
+    local dir=$prefix-$([ $single = 0 ] && echo run || echo ref)
+    mkdir -p "$dir"
+    rm -f "$dir/wave.dump" "$dir/wave-final.dump"
+    "$DSPH_ROOT/dsph" lmp -screen none -in "$here/$input" -var single $single -var out "$DSPH_OUT/$dir" \
+      -log "$dir/log.lammps" "$@" > /dev/null 2>&1 || echo "  (stopped with an error, see $dir/log.lammps)"
+  done
+}
+for dx in 1.0 0.5; do
+  for mode in isph cspm dsph adaptive; do
+    densities=continuity
+    [ "$dx" = 1.0 ] && densities="continuity summation"
+    for density in $densities; do
+      echo "fluid, dx $dx: interface $mode, density $density"
+      prefix=fluid-$mode-$density-dx$dx
+      lmp_pair "$prefix" in.wave-fluid -var mode $mode -var density $density -var dx $dx
+      runs+=("fluid:$mode:$density:$dx:$DSPH_OUT/$prefix")
     done
-    de=$(awk '$1 ~ /^[0-9]+$/ && NF==8 {v=$6} END {print v}' "wave-$mode-$density-0.log")
-    note=$(grep -m1 ERROR "wave-$mode-$density-0.log" | cut -c1-60 || true)
-    tr=$(/usr/bin/python3 "$here/amplitudes.py" "wave-$mode-$density-0.dump" "wave-$mode-$density-1.dump" 2>/dev/null |
-      awk '{print $2 " | " $4}' || echo "- | -")
-    echo "| $mode | $density | $tr | $de | $note |" >> table.md
   done
 done
-cat table.md
+for pair in "copper-steel copper_epp steel_4340_epp 8930.0 7830.0 12.0e-6" \
+  "steel-aluminium steel_4340_epp aluminium_6061_t6_epp 7830.0 2703.0 10.5e-6"; do
+  read -r case m1 m2 rho1 rho2 t_end <<< "$pair"
+  for dx in 0.5e-3 0.25e-3; do
+    for mode in isph cspm dsph adaptive; do
+      echo "$case, dx $dx: interface $mode"
+      prefix=$case-$mode-continuity-dx$dx
+      lmp_pair "$prefix" in.wave-metal -var mode $mode -var dx $dx -var m1 $m1 -var m2 $m2 \
+        -var rho1 $rho1 -var rho2 $rho2 -var t_end $t_end
+      runs+=("$case:$mode:continuity:$dx:$DSPH_OUT/$prefix")
+    done
+  done
+done
+/usr/bin/python3 "$here/analyse.py" "$DSPH_OUT" "${runs[@]}"

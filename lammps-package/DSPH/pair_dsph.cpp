@@ -36,6 +36,10 @@ namespace {
 // Fixed-point steps of the own-material volume at interface atoms (density summation).
 constexpr int INTERFACE_VOLUME_STEPS = 3;
 
+// Above this ratio of reference densities, stress_form squared gets a warning (measured:
+// the two-layer column holds at 2, the pulse problem stops at 4 and the column at 10).
+constexpr double kSquaredFormDensityRatio = 2.0;
+
 // The particle spacing a volume stands for, V^(1/d) (sqrt and cbrt are cheaper than pow).
 double spacing_of(double volume, int dim)
 {
@@ -48,7 +52,7 @@ double spacing_of(double volume, int dim)
 
 PairDSPH::PairDSPH(LAMMPS *lmp) :
     Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph),
-    jump_threshold(dsph::kDefaultJumpThreshold), summation(false), stress_product(false),
+    jump_threshold(dsph::kDefaultJumpThreshold), summation(false), stress_form(StressForm::AUTO),
     pressure_only(false), interface_velocity(true), viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0),
     xsph_epsilon(0.0), fix(nullptr), half_list(nullptr), pair_count(0), pair_terms_current(false),
     pair_terms_step(-1), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
@@ -91,7 +95,7 @@ void PairDSPH::settings(int narg, char **arg)
 
   interface_method = dsph::Method::dsph;
   summation = false;
-  stress_product = false;
+  stress_form = StressForm::AUTO;
   interface_velocity = true;
   viscosity_alpha = viscosity_beta = 0.0;
   artificial_stress_epsilon = xsph_epsilon = 0.0;
@@ -137,7 +141,16 @@ void PairDSPH::settings(int narg, char **arg)
       iarg += 2;
     } else if (keyword == "stress_form") {
       need(1);
-      stress_product = second_of(iarg + 1, "squared", "product");
+      const std::string form = arg[iarg + 1];
+      if (form == "squared")
+        stress_form = StressForm::SQUARED;
+      else if (form == "product")
+        stress_form = StressForm::PRODUCT;
+      else if (form == "auto")
+        stress_form = StressForm::AUTO;
+      else
+        error->all(FLERR, iarg + 1,
+                   "Unknown pair style dsph stress_form {} (allowed: squared, product, auto)", form);
       iarg += 2;
     } else if (keyword == "interface_velocity") {
       need(1);
@@ -282,6 +295,29 @@ void PairDSPH::init_style()
                "uses), found {}",
                fixes.size());
   fix = dynamic_cast<FixDSPH *>(fixes[0]);
+
+  // The squared form weighs each side's stress by its own density squared: across a large
+  // density jump the two sides' terms no longer balance (docs/choices.md, "Interface
+  // dynamics": every mode stops on the 4:1 pulse problem with it).
+  const int nmaterials = static_cast<int>(materials.size());
+  product_form.assign(nmaterials * nmaterials, 0);
+  for (int a = 0; a < nmaterials; ++a)
+    for (int b = 0; b < nmaterials; ++b)
+      product_form[a * nmaterials + b] = stress_form == StressForm::PRODUCT ||
+          (stress_form == StressForm::AUTO && a != b);
+  if (stress_form == StressForm::SQUARED && comm->me == 0) {
+    for (std::size_t a = 0; a < materials.size(); ++a)
+      for (std::size_t b = a + 1; b < materials.size(); ++b) {
+        const double ratio = std::max(materials[a].rho0, materials[b].rho0) /
+                             std::min(materials[a].rho0, materials[b].rho0);
+        if (ratio > kSquaredFormDensityRatio)
+          error->warning(FLERR,
+                         "Pair style dsph stress_form squared with materials {} and {} (reference "
+                         "density ratio {:.3g} > {}): the squared form is unstable at such an "
+                         "interface; stress_form product (the default) is not",
+                         materials[a].name, materials[b].name, ratio, kSquaredFormDensityRatio);
+      }
+  }
 
   // Fluids without viscosity carry no deviatoric stress (fix dsph never sets one for
   // them): their pair forces take the scalar path.
@@ -786,6 +822,7 @@ template <int D> void PairDSPH::compute_in()
   const double *mass = atom->mass;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
+  const int nmaterials = static_cast<int>(materials.size());
   const double h = smoothing_length();
   const dsph::CubicSplineKernel kernel(D, h);
   const bool xsph = xsph_epsilon > 0.0;
@@ -839,41 +876,48 @@ template <int D> void PairDSPH::compute_in()
     const double viscosity = dsph::monaghan_viscosity(
         viscosity_alpha, viscosity_beta, cutoff, vij.dot(xij), xij.squaredNorm(),
         0.5 * (sound_speed[i] + sound_speed[j]), 0.5 * (rho[i] + rho[j]));
+    // The force and the work rates of the two atoms: each atom takes the work of its own
+    // stress term (its sigma : strain rate of the pair, the internal energy consistent with
+    // its stress) and half of the viscous and artificial terms; together they are minus the
+    // work of the pair force, so that energy is conserved.
+    const bool product = product_form[material[i] * nmaterials + material[j]] != 0;
+    const double weight_i = product ? inverse_density[j] : inverse_density[i];
+    const double weight_j = product ? inverse_density[i] : inverse_density[j];
     VecD force;
+    double work_i, work_j;
     if (pressure_only) {
       // sigma = -p I on both sides: the pair tensor is a multiple of I (the same numbers
       // as the tensor path below, without the d x d work).
-      const double si = stress_over_rho[i][0], sj = stress_over_rho[j][0];
-      const double diagonal = (stress_product ? si * inverse_density[j] + sj * inverse_density[i]
-                                              : si * inverse_density[i] + sj * inverse_density[j]) -
-                              viscosity;
-      force = (mi * mj * diagonal) * grad_w;
+      const double own_i = stress_over_rho[i][0] * weight_i;
+      const double own_j = stress_over_rho[j][0] * weight_j;
+      const double scale = mi * mj * grad_w.dot(vij);
+      force = (mi * mj * (own_i + own_j - viscosity)) * grad_w;
+      work_i = work_j = 0.5 * scale * (own_i + own_j - viscosity);
     } else {
       // squared: sigma_i/rho_i^2 + sigma_j/rho_j^2; product: (sigma_i + sigma_j)/(rho_i rho_j).
-      const MatD Si = block_of(stress_over_rho[i]), Sj = block_of(stress_over_rho[j]);
-      MatD pair_tensor = stress_product ? MatD(Si * inverse_density[j] + Sj * inverse_density[i])
-                                        : MatD(Si * inverse_density[i] + Sj * inverse_density[j]);
+      const VecD own_i = (block_of(stress_over_rho[i]) * weight_i) * grad_w;
+      const VecD own_j = (block_of(stress_over_rho[j]) * weight_j) * grad_w;
+      VecD shared = -viscosity * grad_w;
       if (artificial_stress) {
         // f = W(r) / W(mean spacing), the spacing from the particle volumes.
         const double spacing = 0.5 * (spacing_of(volume[i], D) + spacing_of(volume[j], D));
         const double ratio = pair.w / kernel.value(spacing);
-        pair_tensor +=
-            (block_of(artificial[i]) + block_of(artificial[j])) * (ratio * ratio * ratio * ratio);
+        shared += ((block_of(artificial[i]) + block_of(artificial[j])) *
+                   (ratio * ratio * ratio * ratio)) *
+            grad_w;
       }
-      pair_tensor.diagonal().array() -= viscosity;
-      force = (mi * mj) * (pair_tensor * grad_w);
+      force = (mi * mj) * (own_i + own_j + shared);
+      work_i = work_j = 0.5 * force.dot(vij);
     }
-    // The pair tensor is symmetric in i and j and grad W antisymmetric: j gets -force,
-    // and the same energy rate.
-    const double energy_rate = 0.5 * force.dot(vij);
+    // The pair terms are symmetric in i and j and grad W antisymmetric: j gets -force.
     force_current += force;
-    desph_current -= energy_rate;
+    desph_current -= work_i;
     if (j_local) {
       for (int a = 0; a < D; ++a) {
         f[j][a] -= force(a);
         pair_force[j][a] -= force(a);
       }
-      desph[j] -= energy_rate;
+      desph[j] -= work_j;
     }
     if (xsph) {
       const double weight = pair.w / (0.5 * (rho[i] + rho[j]));

@@ -62,7 +62,11 @@ class PairDSPH : public Pair {
   dsph::Method interface_method;
   double jump_threshold;    // interface adaptive only
   bool summation;
-  bool stress_product;    // stress_form product: (sigma_i + sigma_j) / (rho_i rho_j)
+  // squared: sigma_i / rho_i^2 + sigma_j / rho_j^2; product: (sigma_i + sigma_j) /
+  // (rho_i rho_j); auto: product between different materials, squared within one.
+  enum class StressForm { SQUARED, PRODUCT, AUTO };
+  StressForm stress_form;
+  std::vector<char> product_form;    // per material pair (a * n + b): the product form
   bool pressure_only;     // no deviatoric or artificial stress anywhere (set in init_style)
   bool interface_velocity;    // DSPH gradients see the interface velocity of foreign pairs
   double viscosity_alpha, viscosity_beta;

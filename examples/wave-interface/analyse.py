@@ -1,0 +1,193 @@
+#!/usr/bin/env python3
+"""Tables and plots of examples/wave-interface: transmitted and reflected stress of a pulse
+at a bonded interface against acoustic impedance theory.
+
+Usage: analyse.py OUTDIR RUN [RUN ...]
+  RUN = case:mode:density:dx:PREFIX   PREFIX-run/ and PREFIX-ref/ hold wave.dump,
+        wave-final.dump and log.lammps of the two-material run and of the same pulse in the
+        first material alone (the reference).
+
+The stress is the compression -sigma_xx = p - s_xx of each particle, averaged over the
+particles of each column (the strip is periodic in y): p from the EOS (Tait; for the
+metals' Mie-Grueneisen its linear part rho0 c0^2 (1 - rho0/rho), exact to 1e-4 at these
+strains), s_xx from fix dsph.  T and R are the peak compressions right of the interface and
+left of it, each divided by the reference's right-running peak at the same time (the pulses
+have travelled the same distance at the same resolution: the numerical attenuation
+cancels); the pulse's left-running half is left out by its position.  The arrival error is
+the transmitted peak's position against x_I + c2 (t - (x_I - x0) / c1), over c2, in
+units of the time the wave needs for one particle spacing.
+"""
+import math
+import os
+import sys
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+# name: rho0, c0, G (0 for fluids), eos
+MATERIALS = {
+    "light": (1.0, 10.0, 0.0, "tait"), "heavy": (4.0, 10.0, 0.0, "tait"),
+    "copper_epp": (8930.0, 3940.0, 47.7e9, "mg"), "steel_4340_epp": (7830.0, 4569.0, 81.8e9, "mg"),
+    "aluminium_6061_t6_epp": (2703.0, 5240.0, 27.6e9, "mg"),
+}
+# case: (material 1, material 2, interface x, pulse centre x0, length unit label, scale)
+CASES = {
+    "fluid": ("light", "heavy", 200.0, 150.0, "x (length units)", 1.0),
+    "copper-steel": ("copper_epp", "steel_4340_epp", 0.1, 0.075, "x (mm)", 1e3),
+    "steel-aluminium": ("steel_4340_epp", "aluminium_6061_t6_epp", 0.1, 0.075, "x (mm)", 1e3),
+}
+
+
+def longitudinal(name):
+    rho0, c0, g, _ = MATERIALS[name]
+    return math.sqrt(c0 * c0 + 4.0 * g / (3.0 * rho0))
+
+
+def impedance(name):
+    return MATERIALS[name][0] * longitudinal(name)
+
+
+def theory(case):
+    z1, z2 = impedance(CASES[case][0]), impedance(CASES[case][1])
+    return 2.0 * z2 / (z1 + z2), (z2 - z1) / (z1 + z2)
+
+
+def snapshots(path):
+    out = []
+    with open(path) as handle:
+        lines = handle.readlines()
+    k = 0
+    while k < len(lines):
+        if lines[k].startswith("ITEM: TIMESTEP"):
+            n = int(lines[k + 3])
+            names = lines[k + 8].split()[2:]
+            rows = np.array([[float(v) for v in line.split()] for line in lines[k + 9:k + 9 + n]])
+            out.append({name: rows[:, c] for c, name in enumerate(names)})
+            k += 9 + n
+        else:
+            k += 1
+    return out
+
+
+def compression(atoms, case, single):
+    m1, m2 = CASES[case][0], CASES[case][1]
+    names = np.where((atoms["type"] == 2) & (not single), m2, m1)
+    rho0 = np.array([MATERIALS[n][0] for n in names])
+    c0 = np.array([MATERIALS[n][1] for n in names])
+    rho = atoms["c_rho"]
+    if MATERIALS[m1][3] == "tait":
+        p = rho0 * c0 * c0 / 7.0 * ((rho / rho0) ** 7 - 1.0)
+    else:
+        p = rho0 * c0 * c0 * (1.0 - rho0 / rho)
+    stress = p - atoms.get("f_int[1]", np.zeros_like(p))
+    columns = np.round(atoms["x"] / atoms["x"].max(), 9)
+    keys, inverse = np.unique(columns, return_inverse=True)
+    xs = np.bincount(inverse, atoms["x"]) / np.bincount(inverse)
+    return xs, np.bincount(inverse, stress) / np.bincount(inverse)
+
+
+def log_values(path):
+    """(energy change, lowest esph, error line) of a log; thermo: step time ke esum etot de emin."""
+    de, emin, error, inside = float("nan"), float("nan"), "", False
+    if not os.path.exists(path):
+        return de, emin, "no log"
+    with open(path) as handle:
+        for line in handle:
+            if line.startswith("ERROR"):
+                error = line.strip()[:70]
+            words = line.split()
+            if words[:1] == ["Step"]:
+                inside = "v_de" in words
+                continue
+            if inside and len(words) == 8:
+                try:
+                    de, emin = float(words[5]), min(float(words[6]), emin if emin == emin else 0.0)
+                except ValueError:
+                    pass
+    return de, emin, error
+
+
+def measure(case, prefix, dx):
+    m1, m2, x_i, x0, _, _ = CASES[case]
+    run_final = snapshots(prefix + "-run/wave-final.dump")[0]
+    ref_final = snapshots(prefix + "-ref/wave-final.dump")[0]
+    xs, ps = compression(run_final, case, False)
+    xr, pr = compression(ref_final, case, True)
+    right = xr > x_i + 5 * dx
+    incident = pr[right].max()
+    window_t = xs > x_i + 5 * dx
+    k_t = np.argmax(np.where(window_t, ps, -np.inf))
+    t_th, r_th = theory(case)
+    # The reflected pulse: beyond the pulse's left-running half (which is at x0 - c1 t).
+    c1, c2 = longitudinal(m1), longitudinal(m2)
+    t_arrival = (x_i - x0) / c1
+    time = (x_i + 0.0 - x0) / c1 + (xr[right][np.argmax(pr[right])] - x_i) / c1
+    left_half = x0 - c1 * time
+    window_r = (xs < x_i - 5 * dx) & (xs > left_half + 0.4 * (x_i - left_half))
+    signed = ps if r_th >= 0 else -ps
+    k_r = np.argmax(np.where(window_r, signed, -np.inf))
+    T, R = ps[k_t] / incident, ps[k_r] / incident
+    expected_x = x_i + c2 * (time - t_arrival)
+    arrival = (xs[k_t] - expected_x) / dx    # in spacings = in spacing-crossing times
+    return T, R, t_th, r_th, arrival, (xs, ps), (xr, pr)
+
+
+def main():
+    outdir = sys.argv[1]
+    rows = []
+    profiles = {}
+    for spec in sys.argv[2:]:
+        case, mode, density, dx, prefix = spec.split(":", 4)
+        dx = float(dx)
+        de, emin, error = log_values(prefix + "-run/log.lammps")
+        try:
+            T, R, t_th, r_th, arrival, _, _ = measure(case, prefix, dx)
+        except (OSError, IndexError, ValueError) as failure:
+            rows.append((case, mode, density, dx, None, None, None, None, None, de, error or str(failure)[:60]))
+            continue
+        rows.append((case, mode, density, dx, T, R, t_th, r_th, arrival, de, error))
+        if density == "continuity":
+            profiles.setdefault((case, dx), []).append((mode, prefix))
+    lines = ["| case | interface | density | spacing | T | T error | R | R error | arrival (spacings) | energy change | note |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for case, mode, density, dx, T, R, t_th, r_th, arrival, de, error in rows:
+        if T is None:
+            lines.append(f"| {case} | {mode} | {density} | {dx:g} | failed | | | | | {de:.1e} | {error} |")
+            continue
+        lines.append(f"| {case} | {mode} | {density} | {dx:g} | {T:.4f} | {100 * (T / t_th - 1):+.2f} % | {R:.4f} | "
+                     f"{100 * (R / r_th - 1):+.2f} % | {arrival:+.2f} | {de:.1e} | {error} |")
+    lines.append("")
+    for case in CASES:
+        t_th, r_th = theory(case)
+        lines.append(f"theory {case}: T = {t_th:.4f}, R = {r_th:.4f}")
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(outdir, "wave-interface.md"), "w") as handle:
+        handle.write(text)
+    print(text)
+
+    # One figure per case and resolution: compression against x at three times, per mode.
+    for (case, dx), runs in profiles.items():
+        m1, m2, x_i, x0, label, scale = CASES[case]
+        fig, axes = plt.subplots(len(runs), 1, figsize=(9, 2.2 * len(runs)), sharex=True)
+        axes = np.atleast_1d(axes)
+        for ax, (mode, prefix) in zip(axes, runs):
+            snaps = snapshots(prefix + "-run/wave.dump")
+            picks = [1, len(snaps) // 2, len(snaps) - 1] if len(snaps) > 3 else range(len(snaps))
+            for k in picks:
+                xs, ps = compression(snaps[k], case, False)
+                ax.plot(xs * scale, ps, lw=1.0, label=f"snapshot {k}")
+            ax.axvline(x_i * scale, color="k", lw=0.6, ls=":")
+            ax.set_ylabel(f"{mode}\n-sigma_xx")
+        axes[0].legend(fontsize=7, loc="upper left")
+        axes[0].set_title(f"{case}: {m1} | {m2}, spacing {dx:g}; dotted line: the interface")
+        axes[-1].set_xlabel(label)
+        fig.tight_layout()
+        fig.savefig(os.path.join(outdir, f"wave-{case}-dx{dx:g}.png"), dpi=110)
+        plt.close(fig)
+
+
+if __name__ == "__main__":
+    main()

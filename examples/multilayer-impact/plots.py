@@ -10,7 +10,8 @@ Usage: plots.py OUTDIR RUN [RUN ...]   RUN = mode:density:PREFIX (PREFIX.log, PR
 - profiles-<density>.png: density and strain rate D_yy along the axis (the two particle
   columns next to x = 0) at three times, one row per interface mode;
 - widths.md: the 10-90 % widths of the density jump and of the D_yy kink across the
-  bonded steel/aluminium interface on the axis, in particle spacings, at the last profile:
+  bonded steel/aluminium interface on the axis, in particle spacings, at t = 4 us (the
+  wave has crossed the interface at about 2.4 us; the rod has not reached it):
   the distance over which the column-averaged profile goes from 10 % to 90 % of the way
   between the values one support (2.6 spacings) on either side of the interface (linear
   interpolation between rows; a jump between two neighbouring rows alone is 0.8).
@@ -145,9 +146,12 @@ def main():
                 axes[row][0].plot(y * 1e3, rho, ".-", ms=3, lw=0.8, label=f"t = {4 * (k + 1)} us")
                 axes[row][1].plot(y * 1e3, dyy, ".-", ms=3, lw=0.8)
             if len(snaps) > 1:
-                y, rho = rows_along(snaps[min(3, len(snaps) - 1)], "c_rho")
-                _, dyy = rows_along(snaps[min(3, len(snaps) - 1)], "f_int[8]")
-                lines.append(f"| {mode} | {density} | {width(y, rho):.2f} | {width(y, dyy):.2f} |")
+                atoms = snaps[1]
+                steel, alu = atoms["type"] == 1, atoms["type"] == 2
+                centre = 0.5 * (atoms["y"][steel].min() + atoms["y"][alu].max())
+                y, rho = rows_along(atoms, "c_rho")
+                _, dyy = rows_along(atoms, "f_int[8]")
+                lines.append(f"| {mode} | {density} | {width(y, rho, centre):.2f} | {width(y, dyy, centre):.2f} |")
             else:
                 lines.append(f"| {mode} | {density} | no profile | |")
             axes[row][0].set_ylabel(f"{mode}\nrho (kg/m^3)")

@@ -53,7 +53,7 @@ double spacing_of(double volume, int dim)
 PairDSPH::PairDSPH(LAMMPS *lmp) :
     Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph),
     jump_threshold(dsph::kDefaultJumpThreshold), summation(false), stress_form(StressForm::AUTO),
-    pressure_only(false), interface_velocity(true), viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0),
+    pressure_only(false), interface_velocity(true), contact(false), viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0),
     xsph_epsilon(0.0), fix(nullptr), half_list(nullptr), pair_count(0), pair_terms_current(false),
     pair_terms_step(-1), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
     sound_speed(nullptr), inverse_density(nullptr), stress_over_rho(nullptr), artificial(nullptr),
@@ -97,6 +97,7 @@ void PairDSPH::settings(int narg, char **arg)
   summation = false;
   stress_form = StressForm::AUTO;
   interface_velocity = true;
+  contact = false;
   viscosity_alpha = viscosity_beta = 0.0;
   artificial_stress_epsilon = xsph_epsilon = 0.0;
 
@@ -152,6 +153,10 @@ void PairDSPH::settings(int narg, char **arg)
         error->all(FLERR, iarg + 1,
                    "Unknown pair style dsph stress_form {} (allowed: squared, product, auto)", form);
       iarg += 2;
+    } else if (keyword == "contact") {
+      need(1);
+      contact = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+      iarg += 2;
     } else if (keyword == "interface_velocity") {
       need(1);
       interface_velocity = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
@@ -179,7 +184,7 @@ void PairDSPH::settings(int narg, char **arg)
     } else {
       error->all(FLERR, iarg,
                  "Unknown pair style dsph keyword {} (allowed: interface, jump_threshold, "
-                 "interface_velocity, density, stress_form, viscosity, artificial_stress, xsph)",
+                 "interface_velocity, contact, density, stress_form, viscosity, artificial_stress, xsph)",
                  keyword);
     }
   }
@@ -885,6 +890,7 @@ template <int D> void PairDSPH::compute_in()
     const double weight_j = product ? inverse_density[i] : inverse_density[j];
     VecD force;
     double work_i, work_j;
+    double push_i, push_j;    // each side's own stress term along x_ij (contact's split)
     if (pressure_only) {
       // sigma = -p I on both sides: the pair tensor is a multiple of I (the same numbers
       // as the tensor path below, without the d x d work).
@@ -893,6 +899,8 @@ template <int D> void PairDSPH::compute_in()
       const double scale = mi * mj * grad_w.dot(vij);
       force = (mi * mj * (own_i + own_j - viscosity)) * grad_w;
       work_i = work_j = 0.5 * scale * (own_i + own_j - viscosity);
+      push_i = own_i * grad_w.dot(xij);
+      push_j = own_j * grad_w.dot(xij);
     } else {
       // squared: sigma_i/rho_i^2 + sigma_j/rho_j^2; product: (sigma_i + sigma_j)/(rho_i rho_j).
       const VecD own_i = (block_of(stress_over_rho[i]) * weight_i) * grad_w;
@@ -908,6 +916,21 @@ template <int D> void PairDSPH::compute_in()
       }
       force = (mi * mj) * (own_i + own_j + shared);
       work_i = work_j = 0.5 * force.dot(vij);
+      push_i = own_i.dot(xij);
+      push_j = own_j.dot(xij);
+    }
+    if (contact && material[i] != material[j]) {
+      // Bodies of different materials in contact push each other apart along the line
+      // between the two atoms and never pull or shear: no sticking, no friction.  The work
+      // is shared as the two sides' own stresses push (the compressed side pays for the
+      // rebound), half and half where neither does.
+      const double push = force.dot(xij);
+      force = push > 0.0 ? VecD((push / xij.squaredNorm()) * xij) : VecD(VecD::Zero());
+      const double a = std::fabs(push_i), b = std::fabs(push_j);
+      const double share_i = a + b > 0.0 ? a / (a + b) : 0.5;
+      const double work = force.dot(vij);
+      work_i = share_i * work;
+      work_j = work - work_i;
     }
     // The pair terms are symmetric in i and j and grad W antisymmetric: j gets -force.
     force_current += force;
@@ -1049,13 +1072,23 @@ void PairDSPH::add_interface_velocity(const std::vector<Sum> &sums, bool any_own
     const VecD xij = -xji_of(i, j);
     const VecD grad_w = pair.dw_over_r * xij;    // grad_i W_ij = -grad_j W_ji
     const dsph::InterfaceSide<D> side_i = side_of(i), side_j = side_of(j);
+    // In contact the materials only press on each other: while the pair is compressed the
+    // normal part of the gap (closing in and opening up again, so that what the closing
+    // compressed the opening releases), never the sliding, and nothing once they are apart.
+    const bool pressed = pressure[i] + pressure[j] > 0.0;
+    const auto contact_part = [&](const VecD &gap, const VecD &towards_other) {
+      if (!contact) return gap;
+      if (!pressed) return VecD(VecD::Zero());
+      const VecD n = towards_other.normalized();
+      return VecD(gap.dot(n) * n);
+    };
     if (i_own) {
-      const VecD gap = dsph::interface_gap<D>(side_i, side_j, VecD(-xij));
+      const VecD gap = contact_part(dsph::interface_gap<D>(side_i, side_j, VecD(-xij)), VecD(-xij));
       Eigen::Map<MatD> into(&gap_sums[9 * i]);
       into.noalias() += (volume[j] * grad_w) * gap.transpose();
     }
     if (j_own) {
-      const VecD gap = dsph::interface_gap<D>(side_j, side_i, xij);
+      const VecD gap = contact_part(dsph::interface_gap<D>(side_j, side_i, xij), xij);
       Eigen::Map<MatD> into(&gap_sums[9 * j]);
       into.noalias() -= (volume[i] * grad_w) * gap.transpose();
     }

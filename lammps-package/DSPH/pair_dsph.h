@@ -69,6 +69,7 @@ class PairDSPH : public Pair {
   std::vector<char> product_form;    // per material pair (a * n + b): the product form
   bool pressure_only;     // no deviatoric or artificial stress anywhere (set in init_style)
   bool interface_velocity;    // DSPH gradients see the interface velocity of foreign pairs
+  bool contact;               // different materials touch (push only) instead of bonding
   double viscosity_alpha, viscosity_beta;
   double artificial_stress_epsilon;
   double xsph_epsilon;

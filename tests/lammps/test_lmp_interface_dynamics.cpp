@@ -266,3 +266,90 @@ TEST(LmpInterfaceDynamics, SquaredFormAcrossALargeDensityJumpWarns)
   ASSERT_EQ(quiet.status, 0) << quiet.output;
   EXPECT_EQ(quiet.output.find("WARNING: Pair style dsph"), std::string::npos) << quiet.output;
 }
+
+// ---------------------------------------------------------------------------------------
+// examples/contact-rebound: an elastic steel disc at 5 m/s onto an aluminium plate (2D, far
+// below yield).  With `contact yes` the bodies only push on each other: the disc comes back
+// and, once apart, no force at all acts between them.  Bonded (the default) the plate holds
+// the disc with tensile forces.
+
+namespace {
+
+struct ContactRow {
+  double time, vy, force;
+};
+
+std::vector<ContactRow> run_disc(const std::string& contact)
+{
+  const std::string root = DSPH_SOURCE_DIR;
+  const std::string dir = dsph_test::work_dir("lmp-interface-dynamics/contact-" + contact);
+  const std::string script = "variable dx string 1.0e-3\nvariable t_end string 130e-6\nvariable potentials string " +
+                             root +
+                             "/potentials\nvariable extra string \"viscosity 0.1 0.0 artificial_stress 0.3 contact " +
+                             contact + "\"\ninclude " + root + "/examples/contact-rebound/in.disc-plate\n";
+  const auto run = dsph_test::run_lmp(1, dir, "disc", script);
+  EXPECT_EQ(run.status, 0) << run.output;
+  std::vector<ContactRow> rows;
+  std::istringstream in(run.output);
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.find("c_fdisc") != std::string::npos) {
+      inside = true;
+      continue;
+    }
+    if (line.rfind("Loop time", 0) == 0 || line.rfind("Fix halt", 0) == 0) inside = false;
+    if (!inside) continue;
+    std::istringstream words(line);
+    std::vector<double> v;
+    double x;
+    while (words >> x) v.push_back(x);
+    if (v.size() == 12) rows.push_back({v[1], v[7], v[9]});
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(LmpInterfaceDynamics, DiscRebouncesFromThePlateWithContactAndSticksBonded)
+{
+  const auto rows = run_disc("yes");
+  ASSERT_GT(rows.size(), 20u);
+  // Parted: the first output after the peak force with no force between the bodies.
+  const auto parted_at = [](const std::vector<ContactRow>& rows, double& peak) {
+    peak = 0.0;
+    double peak_time = 0.0;
+    for (const auto& r : rows)
+      if (r.force > peak) {
+        peak = r.force;
+        peak_time = r.time;
+      }
+    for (const auto& r : rows)
+      if (r.time > peak_time && std::fabs(r.force) < 1e-9 * peak) return r.time;
+    return -1.0;
+  };
+  double peak = 0.0, pull_after = 0.0, push_after = 0.0;
+  const double parted = parted_at(rows, peak);
+  for (const auto& r : rows)
+    if (parted >= 0.0 && r.time >= parted) {
+      pull_after = std::min(pull_after, r.force);
+      push_after = std::max(push_after, r.force);
+    }
+  std::printf("measured: disc at 5 m/s, contact yes: rebounds at %.4f m/s, contact force peak %.4g N, parted at %.3g "
+              "s; after that the largest pull %.3g N and push %.3g N (grazing as the plate rings)\n",
+              rows.back().vy, peak, parted, pull_after, push_after);
+  EXPECT_GT(rows.back().vy, 0.1);
+  EXPECT_GT(parted, 0.0);
+  EXPECT_GT(pull_after, -1e-9 * peak);
+
+  const auto bonded = run_disc("no");
+  ASSERT_GT(bonded.size(), 20u);
+  double pull = 0.0, bonded_peak = 0.0;
+  for (const auto& r : bonded) pull = std::min(pull, r.force);
+  const double bonded_parted = parted_at(bonded, bonded_peak);
+  std::printf("measured: disc at 5 m/s, bonded: ends at %.4f m/s, largest pull of the plate on the disc %.4g N, "
+              "parted: %s\n",
+              bonded.back().vy, pull, bonded_parted < 0.0 ? "never" : "yes");
+  EXPECT_LT(bonded_parted, 0.0);
+  EXPECT_LT(pull, -0.01 * bonded_peak);
+}

@@ -14,8 +14,8 @@
 //   v_i^L = v_i + theta_i L_i (x_j - x_i),   v_j^R = v_j + theta_j L_j (x_i - x_j),
 // with theta_i = d_i / (d_i + d_j) placing the interface point on the segment, d the
 // particles' distances from the interface (interface_distance() below; 1/2 and 1/2 for
-// the two rows next to a planar interface on a regular lattice, 3/2 and 1/2 one row on).  Their impedance-weighted mean, the velocity of the
-// acoustic Riemann problem between the two states without the traction term,
+// the two rows next to a planar interface on a regular lattice, 3/2 and 1/2 one row on).  Their impedance-weighted
+// mean, the velocity of the acoustic Riemann problem between the two states without the traction term,
 //   v*_ij = (Z_i v_i^L + Z_j v_j^R) / (Z_i + Z_j),   Z = rho c,
 // is the velocity of the interface point.  The gradient of i then takes the foreign pairs
 // as interface points of known velocity:
@@ -64,10 +64,9 @@ Eigen::Matrix<double, D, 1> interface_gap(const InterfaceSide<D>& i, const Inter
   // Far-fetched distances (a particle passed into the other material) fall back to the
   // midpoint; the point stays at least a tenth of the way from either particle.
   const double distances = i.distance + j.distance;
-  const double theta_i =
-      distances > 0.0 && i.distance > 0.0 && j.distance > 0.0
-          ? std::fmin(0.9, std::fmax(0.1, i.distance / distances))
-          : 0.5;
+  const double theta_i = distances > 0.0 && i.distance > 0.0 && j.distance > 0.0
+                             ? std::fmin(0.9, std::fmax(0.1, i.distance / distances))
+                             : 0.5;
   const double theta_j = 1.0 - theta_i;
   const double impedances = i.impedance + j.impedance;
   if (!(impedances > 0.0)) return Vec::Zero();

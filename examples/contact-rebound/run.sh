@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ./dsph run contact-rebound: an elastic steel disc (radius 5 mm) at 5 m/s onto a free
-# aluminium plate (60 x 10 mm), 2D, far below yield, with the bonded interface (the
+# aluminium plate (30 x 10 mm), 2D, far below yield, with the bonded interface (the
 # default) and with `contact yes`; interface dsph, density continuity, viscosity 0.1 0,
 # artificial stress 0.3, fix dsph's stable step.  Writes rebound.md and rebound.png.
 set -euo pipefail

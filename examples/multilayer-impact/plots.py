@@ -4,14 +4,14 @@ profiles.
 
 Usage: plots.py OUTDIR RUN [RUN ...]   RUN = mode:density:PREFIX (PREFIX.log, PREFIX/profile.dump)
 
-- energy.png: total energy (kinetic + internal) change and the lowest per-atom esph against
-  time, every run;
+- energy.png: the total energy's (kinetic + internal) relative change, on a log scale
+  (1e-17 added: exact zeros), and the lowest per-atom esph against time, every run;
 - rod.png: the rod's tip position and mean velocity against time;
 - profiles-<density>.png: density and strain rate D_yy along the axis (the two particle
   columns next to x = 0) at three times, one row per interface mode;
-- widths.md: the 10-90 % widths of the density jump and of the D_yy kink across the
-  bonded steel/aluminium interface on the axis, in particle spacings, at t = 4 us (the
-  wave has crossed the interface at about 2.4 us; the rod has not reached it):
+- widths.md: the 10-90 % width of the density jump across the bonded steel/aluminium
+  interface on the axis, in particle spacings, at t = 4 us (the wave has crossed the
+  interface at about 2.4 us; the rod has not reached it):
   the distance over which the column-averaged profile goes from 10 % to 90 % of the way
   between the values one support (2.6 spacings) on either side of the interface (linear
   interpolation between rows; a jump between two neighbouring rows alone is 0.8).
@@ -25,41 +25,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from lammps_output import snapshots, thermo_rows  # noqa: E402
+
 DX = 0.5e-3
-
-
-def thermo(path):
-    rows = []
-    if not os.path.exists(path):
-        return np.zeros((0, 12))
-    with open(path) as handle:
-        for line in handle:
-            words = line.split()
-            if len(words) == 12 and words[0].isdigit():
-                try:
-                    rows.append([float(w) for w in words])
-                except ValueError:
-                    pass
-    return np.array(rows) if rows else np.zeros((0, 12))
-
-
-def snapshots(path):
-    out = []
-    if not os.path.exists(path):
-        return out
-    with open(path) as handle:
-        lines = handle.readlines()
-    k = 0
-    while k < len(lines):
-        if lines[k].startswith("ITEM: TIMESTEP"):
-            n = int(lines[k + 3])
-            names = lines[k + 8].split()[2:]
-            rows = np.array([[float(v) for v in line.split()] for line in lines[k + 9:k + 9 + n]]).reshape(n, -1)
-            out.append({name: rows[:, c] for c, name in enumerate(names)})
-            k += 9 + n
-        else:
-            k += 1
-    return out
 
 
 def rows_along(atoms, key, plate_only=True):
@@ -104,16 +73,18 @@ def main():
     fig, (ax_e, ax_m) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     fig_r, (ax_y, ax_v) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for mode, density, prefix in runs:
-        t = thermo(prefix + ".log")
+        t = thermo_rows(prefix + ".log", 12)
         if len(t) == 0:
             continue
         style = "-" if density == "continuity" else "--"
         label = f"{mode} {density}"
-        ax_e.plot(t[:, 1] * 1e6, (t[:, 5] - t[0, 5]) / t[0, 5], style, label=label)
+        ax_e.plot(t[:, 1] * 1e6, np.abs(t[:, 5] - t[0, 5]) / t[0, 5] + 1e-17, style, label=label)
         ax_m.plot(t[:, 1] * 1e6, t[:, 6], style, label=label)
         ax_y.plot(t[:, 1] * 1e6, t[:, 7] * 1e3, style, label=label)
         ax_v.plot(t[:, 1] * 1e6, t[:, 8], style, label=label)
-    ax_e.set_ylabel("(E - E0) / E0")
+    ax_e.set_ylabel("|E - E0| / E0 (+1e-17)")
+    ax_e.set_yscale("log")
+    ax_e.set_ylim(1e-18, 1e-2)
     ax_m.set_ylabel("lowest esph (J)")
     ax_m.set_yscale("symlog", linthresh=1.0)
     ax_m.set_xlabel("t (us)")
@@ -132,7 +103,7 @@ def main():
     fig_r.tight_layout()
     fig_r.savefig(os.path.join(outdir, "rod.png"), dpi=110)
 
-    lines = ["| interface | density | density jump 10-90 % (spacings) | D_yy kink 10-90 % (spacings) |", "|---|---|---|---|"]
+    lines = ["| interface | density | density jump 10-90 % (spacings) |", "|---|---|---|"]
     for density in ("continuity", "summation"):
         chosen = [r for r in runs if r[1] == density]
         if not chosen:
@@ -150,10 +121,9 @@ def main():
                 steel, alu = atoms["type"] == 1, atoms["type"] == 2
                 centre = 0.5 * (atoms["y"][steel].min() + atoms["y"][alu].max())
                 y, rho = rows_along(atoms, "c_rho")
-                _, dyy = rows_along(atoms, "f_int[8]")
-                lines.append(f"| {mode} | {density} | {width(y, rho, centre):.2f} | {width(y, dyy, centre):.2f} |")
+                lines.append(f"| {mode} | {density} | {width(y, rho, centre):.2f} |")
             else:
-                lines.append(f"| {mode} | {density} | no profile | |")
+                lines.append(f"| {mode} | {density} | no profile |")
             axes[row][0].set_ylabel(f"{mode}\nrho (kg/m^3)")
             axes[row][1].set_ylabel("D_yy (1/s)")
             for ax in axes[row]:

@@ -27,6 +27,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from lammps_output import snapshots  # noqa: E402
+
 # name: rho0, c0, G (0 for fluids), eos
 MATERIALS = {
     "light": (1.0, 10.0, 0.0, "tait"), "heavy": (4.0, 10.0, 0.0, "tait"),
@@ -53,23 +56,6 @@ def impedance(name):
 def theory(case):
     z1, z2 = impedance(CASES[case][0]), impedance(CASES[case][1])
     return 2.0 * z2 / (z1 + z2), (z2 - z1) / (z1 + z2)
-
-
-def snapshots(path):
-    out = []
-    with open(path) as handle:
-        lines = handle.readlines()
-    k = 0
-    while k < len(lines):
-        if lines[k].startswith("ITEM: TIMESTEP"):
-            n = int(lines[k + 3])
-            names = lines[k + 8].split()[2:]
-            rows = np.array([[float(v) for v in line.split()] for line in lines[k + 9:k + 9 + n]])
-            out.append({name: rows[:, c] for c, name in enumerate(names)})
-            k += 9 + n
-        else:
-            k += 1
-    return out
 
 
 def compression(atoms, case, single):
@@ -178,11 +164,11 @@ def main():
             picks = [1, len(snaps) // 2, len(snaps) - 1] if len(snaps) > 3 else range(len(snaps))
             for k in picks:
                 xs, ps = compression(snaps[k], case, False)
-                ax.plot(xs * scale, ps, lw=1.0, label=f"snapshot {k}")
+                ax.plot(xs * scale, ps, lw=1.0, label=f"{k}/{len(snaps) - 1} of the run")
             ax.axvline(x_i * scale, color="k", lw=0.6, ls=":")
             ax.set_ylabel(f"{mode}\n-sigma_xx")
         axes[0].legend(fontsize=7, loc="upper left")
-        axes[0].set_title(f"{case}: {m1} | {m2}, spacing {dx:g}; dotted line: the interface")
+        axes[0].set_title(f"{m1} | {m2}, spacing {dx:g} (dotted: the interface)", fontsize=10)
         axes[-1].set_xlabel(label)
         fig.tight_layout()
         fig.savefig(os.path.join(outdir, f"wave-{case}-dx{dx:g}.png"), dpi=110)

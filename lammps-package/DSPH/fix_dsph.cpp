@@ -30,8 +30,7 @@ using namespace FixConst;
 FixDSPH::FixDSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), state(nullptr), interface_count(0), fallback_count(0),
     max_strain_rate(0.0), min_crossing_time(INFINITY), cfl(0.3), adjust_dt(false),
-    end_velocity(nullptr),
-    pair(nullptr), global{0.0, 0.0, 0.0, 0.0}, global_step(-1)
+    end_velocity(nullptr), pair(nullptr), global{0.0, 0.0, 0.0, 0.0}, global_step(-1)
 {
   if (!atom->rho_flag || !atom->esph_flag || !atom->vest_flag)
     error->all(FLERR, "Fix dsph requires atom_style sph (per-atom rho, esph and vest)");

@@ -67,7 +67,7 @@ class FixDSPH : public Fix {
 
  private:
   double cfl;
-  bool adjust_dt;    // each step takes the stable time step of the last forces
+  bool adjust_dt;           // each step takes the stable time step of the last forces
   double **end_velocity;    // NPRIVATE per atom
   PairDSPH *pair;
   double global[4];

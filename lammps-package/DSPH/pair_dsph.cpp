@@ -53,10 +53,11 @@ double spacing_of(double volume, int dim)
 PairDSPH::PairDSPH(LAMMPS *lmp) :
     Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph),
     jump_threshold(dsph::kDefaultJumpThreshold), summation(false), stress_form(StressForm::AUTO),
-    pressure_only(false), interface_velocity(true), contact(false), viscosity_alpha(0.0), viscosity_beta(0.0), artificial_stress_epsilon(0.0),
-    xsph_epsilon(0.0), fix(nullptr), half_list(nullptr), pair_count(0), pair_terms_current(false),
-    pair_terms_step(-1), nmax(0), material(nullptr), volume(nullptr), pressure(nullptr),
-    sound_speed(nullptr), inverse_density(nullptr), stress_over_rho(nullptr), artificial(nullptr),
+    pressure_only(false), interface_velocity(true), contact(false), viscosity_alpha(0.0),
+    viscosity_beta(0.0), artificial_stress_epsilon(0.0), xsph_epsilon(0.0), fix(nullptr),
+    half_list(nullptr), pair_count(0), pair_terms_current(false), pair_terms_step(-1), nmax(0),
+    material(nullptr), volume(nullptr), pressure(nullptr), sound_speed(nullptr),
+    inverse_density(nullptr), stress_over_rho(nullptr), artificial(nullptr),
     summed_density(nullptr), velocity_gradient(nullptr), own_material(nullptr),
     interface_distance(nullptr), pair_force(nullptr)
 {
@@ -151,7 +152,8 @@ void PairDSPH::settings(int narg, char **arg)
         stress_form = StressForm::AUTO;
       else
         error->all(FLERR, iarg + 1,
-                   "Unknown pair style dsph stress_form {} (allowed: squared, product, auto)", form);
+                   "Unknown pair style dsph stress_form {} (allowed: squared, product, auto)",
+                   form);
       iarg += 2;
     } else if (keyword == "contact") {
       need(1);
@@ -182,10 +184,11 @@ void PairDSPH::settings(int narg, char **arg)
                    arg[iarg + 1]);
       iarg += 2;
     } else {
-      error->all(FLERR, iarg,
-                 "Unknown pair style dsph keyword {} (allowed: interface, jump_threshold, "
-                 "interface_velocity, contact, density, stress_form, viscosity, artificial_stress, xsph)",
-                 keyword);
+      error->all(
+          FLERR, iarg,
+          "Unknown pair style dsph keyword {} (allowed: interface, jump_threshold, "
+          "interface_velocity, contact, density, stress_form, viscosity, artificial_stress, xsph)",
+          keyword);
     }
   }
   if (have_threshold && interface_method != dsph::Method::adaptive)
@@ -308,8 +311,8 @@ void PairDSPH::init_style()
   product_form.assign(nmaterials * nmaterials, 0);
   for (int a = 0; a < nmaterials; ++a)
     for (int b = 0; b < nmaterials; ++b)
-      product_form[a * nmaterials + b] = stress_form == StressForm::PRODUCT ||
-          (stress_form == StressForm::AUTO && a != b);
+      product_form[a * nmaterials + b] =
+          stress_form == StressForm::PRODUCT || (stress_form == StressForm::AUTO && a != b);
   if (stress_form == StressForm::SQUARED && comm->me == 0) {
     for (std::size_t a = 0; a < materials.size(); ++a)
       for (std::size_t b = a + 1; b < materials.size(); ++b) {
@@ -912,7 +915,7 @@ template <int D> void PairDSPH::compute_in()
         const double ratio = pair.w / kernel.value(spacing);
         shared += ((block_of(artificial[i]) + block_of(artificial[j])) *
                    (ratio * ratio * ratio * ratio)) *
-            grad_w;
+                  grad_w;
       }
       force = (mi * mj) * (own_i + own_j + shared);
       work_i = work_j = 0.5 * force.dot(vij);
@@ -1176,7 +1179,7 @@ double PairDSPH::memory_usage()
   double bytes = static_cast<double>(nmax) * (sizeof(int) + 30 * sizeof(double) + sizeof(int));
   bytes += static_cast<double>(gap_sums.capacity() + interface_normal.capacity() +
                                interface_fronts.capacity()) *
-      sizeof(double);
+           sizeof(double);
   std::apply(
       [&](const auto &...sums) {
         ((bytes += static_cast<double>(sums.capacity()) * sizeof(sums[0])), ...);

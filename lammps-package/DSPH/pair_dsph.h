@@ -67,7 +67,7 @@ class PairDSPH : public Pair {
   enum class StressForm { SQUARED, PRODUCT, AUTO };
   StressForm stress_form;
   std::vector<char> product_form;    // per material pair (a * n + b): the product form
-  bool pressure_only;     // no deviatoric or artificial stress anywhere (set in init_style)
+  bool pressure_only;         // no deviatoric or artificial stress anywhere (set in init_style)
   bool interface_velocity;    // DSPH gradients see the interface velocity of foreign pairs
   bool contact;               // different materials touch (push only) instead of bonding
   double viscosity_alpha, viscosity_beta;
@@ -99,19 +99,19 @@ class PairDSPH : public Pair {
   enum class CommStage { STATE, VOLUME, VELOCITY, GRADIENT };
   CommStage comm_stage = CommStage::STATE;
   int nmax;
-  int *material;               // per atom (local + ghost): material index
-  double *volume;              // m / rho
-  double *pressure;            // from the EOS
-  double *sound_speed;         // from the EOS
-  double *inverse_density;     // 1 / rho: the pair terms multiply instead of dividing
-  double **stress_over_rho;    // sigma / rho, 6 symmetric components
-  double **artificial;         // artificial stress R, 6 symmetric components
-  double *summed_density;      // sum_density() result before it replaces rho
-  double **velocity_gradient;    // L(a, b) = d v_a / d x_b, row-major 3 x 3
-  int *own_material;             // 1 where L is DSPH's own-material gradient
-  double *interface_distance;    // of interface atoms from the interface (0 elsewhere)
-  double **pair_force;           // per local atom: this pair's force
-  std::vector<double> gap_sums;    // per local atom: the interface-velocity sums (D x D)
+  int *material;                           // per atom (local + ghost): material index
+  double *volume;                          // m / rho
+  double *pressure;                        // from the EOS
+  double *sound_speed;                     // from the EOS
+  double *inverse_density;                 // 1 / rho: the pair terms multiply instead of dividing
+  double **stress_over_rho;                // sigma / rho, 6 symmetric components
+  double **artificial;                     // artificial stress R, 6 symmetric components
+  double *summed_density;                  // sum_density() result before it replaces rho
+  double **velocity_gradient;              // L(a, b) = d v_a / d x_b, row-major 3 x 3
+  int *own_material;                       // 1 where L is DSPH's own-material gradient
+  double *interface_distance;              // of interface atoms from the interface (0 elsewhere)
+  double **pair_force;                     // per local atom: this pair's force
+  std::vector<double> gap_sums;            // per local atom: the interface-velocity sums (D x D)
   std::vector<double> interface_normal;    // per local atom (3), towards other materials
   std::vector<double> interface_fronts;    // per local atom: own front, other front
   // Per local atom: the operator sums gathered over the half list, one vector for each

@@ -81,8 +81,7 @@ const char* const kJumpingField =
     "variable vy atom (type==1)*(-0.4+0.05*x+0.2*y)+(type==2)*(0.3+0.25*x-0.15*y)\n";
 // A bonded interface: the field is continuous at y = 9.5 and kinks there (type 2 is type 1
 // plus (y - 9.5) (0.5, -0.3)), as in a wave crossing two bonded materials.
-constexpr double kBondedL[3][2][2] = {
-    {{0.0, 0.0}, {0.0, 0.0}}, {{0.3, -0.1}, {0.05, 0.2}}, {{0.3, 0.4}, {0.05, -0.1}}};
+constexpr double kBondedL[3][2][2] = {{{0.0, 0.0}, {0.0, 0.0}}, {{0.3, -0.1}, {0.05, 0.2}}, {{0.3, 0.4}, {0.05, -0.1}}};
 const char* const kBondedField =
     "variable vx atom 0.2+0.3*x-0.1*y+(type==2)*0.5*(y-9.5)\n"
     "variable vy atom -0.4+0.05*x+0.2*y-(type==2)*0.3*(y-9.5)\n";

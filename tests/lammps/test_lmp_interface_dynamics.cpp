@@ -12,25 +12,23 @@
 #include <string>
 #include <vector>
 
-#include "lmp_run.h"
 #include "lammps_test_support.h"
+#include "lmp_run.h"
 #include "test_files.h"
 
 namespace {
 
-struct ThermoRow {
-  double step, time, dt, ke, esum, etot, emin, tip_y, rod_vy, stable_dt;
-};
-
-// The thermo rows of examples/multilayer-impact/in.impact-2d (12 columns).
-std::vector<ThermoRow> thermo_rows(const std::string& output)
+// The numeric rows with `columns` values of every thermo table of `output` whose header
+// line contains `header_word`.
+std::vector<std::vector<double>> thermo_table(const std::string& output, const std::string& header_word,
+                                              std::size_t columns)
 {
-  std::vector<ThermoRow> rows;
+  std::vector<std::vector<double>> rows;
   std::istringstream in(output);
   std::string line;
   bool inside = false;
   while (std::getline(in, line)) {
-    if (line.find("Step") != std::string::npos && line.find("c_esum") != std::string::npos) {
+    if (line.find("Step") != std::string::npos && line.find(header_word) != std::string::npos) {
       inside = true;
       continue;
     }
@@ -40,8 +38,21 @@ std::vector<ThermoRow> thermo_rows(const std::string& output)
     std::vector<double> v;
     double x;
     while (words >> x) v.push_back(x);
-    if (v.size() == 12) rows.push_back({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[11]});
+    if (v.size() == columns) rows.push_back(v);
   }
+  return rows;
+}
+
+struct ThermoRow {
+  double step, time, dt, ke, esum, etot, emin, tip_y, rod_vy, stable_dt;
+};
+
+// The thermo rows of examples/multilayer-impact/in.impact-2d (12 columns).
+std::vector<ThermoRow> thermo_rows(const std::string& output)
+{
+  std::vector<ThermoRow> rows;
+  for (const auto& v : thermo_table(output, "c_esum", 12))
+    rows.push_back({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[11]});
   return rows;
 }
 
@@ -91,12 +102,12 @@ TEST(LmpInterfaceDynamics, ReducedImpactPastTheBondedInterfaceConservesEnergy)
       if (steps_after_crossing != 0.0) worst_after = std::max(worst_after, std::fabs(r.etot - e_crossing) / e0);
     }
     steps_after_crossing += rows.back().step;
-    std::printf("measured: reduced problem A, %s continuity: %.0f steps to t = %.3g s (%.0f after the wave crosses "
-                "the bonded interface), worst relative energy change %.3g (%.3g after the crossing), lowest esph %.3g "
-                "J (sum %.4g J), rod tip at y = %.4g m moving at %.4g m/s\n",
-                mode, rows.back().step, rows.back().time, steps_after_crossing, worst, worst_after, emin,
-                rows.back().esum,
-                rows.back().tip_y, rows.back().rod_vy);
+    std::printf(
+        "measured: reduced problem A, %s continuity: %.0f steps to t = %.3g s (%.0f after the wave crosses "
+        "the bonded interface), worst relative energy change %.3g (%.3g after the crossing), lowest esph %.3g "
+        "J (sum %.4g J), rod tip at y = %.4g m moving at %.4g m/s\n",
+        mode, rows.back().step, rows.back().time, steps_after_crossing, worst, worst_after, emin, rows.back().esum,
+        rows.back().tip_y, rows.back().rod_vy);
     EXPECT_GT(steps_after_crossing, 600.0) << mode;
     // adjust_dt: every step takes fix dsph's stable step (cfl 0.3) of the step before, not the
     // input's 1e-9 s.
@@ -179,9 +190,8 @@ WaveRun run_wave(const std::string& mode)
   for (int single : {1, 0}) {
     const std::string name = "wave-" + mode + (single ? "-reference" : "");
     const std::string dir = dsph_test::work_dir("lmp-interface-dynamics/" + name);
-    const std::string script = "variable mode string " + mode + "\nvariable single string " +
-                               std::to_string(single) + "\nvariable out string " + dir +
-                               "\nvariable potentials string " + root + "/potentials" +
+    const std::string script = "variable mode string " + mode + "\nvariable single string " + std::to_string(single) +
+                               "\nvariable out string " + dir + "\nvariable potentials string " + root + "/potentials" +
                                "\nvariable extra string \"stress_form product\"\n"
                                "include " +
                                root + "/examples/wave-interface/in.wave-fluid\n";
@@ -194,28 +204,12 @@ WaveRun run_wave(const std::string& mode)
       continue;
     }
     out.T = peak_in(p, 205.0, 400.0) / incident;
-    out.R = peak_in(p, 40.0, 195.0) / incident;    // the left-running half is near x = 10
-    // The thermo rows of the run: step time ke esum etot de ...
-    std::istringstream in(run.output);
-    std::string line;
-    double first_ke = 0.0, last_ke = 0.0, last_de = 0.0;
-    bool inside = false;
-    while (std::getline(in, line)) {
-      if (line.find("v_de") != std::string::npos) {
-        inside = true;
-        continue;
-      }
-      if (line.rfind("Loop time", 0) == 0) inside = false;
-      if (!inside) continue;
-      std::istringstream words(line);
-      std::vector<double> v;
-      double x;
-      while (words >> x) v.push_back(x);
-      if (v.size() != 8) continue;
-      if (first_ke == 0.0) first_ke = v[2];
-      last_ke = v[2];
-      last_de = v[5];
-    }
+    out.R = peak_in(p, 40.0, 195.0) / incident;  // the left-running half is near x = 10
+    // The thermo rows of the run: step time ke esum etot de emin interfaces.
+    const auto rows = thermo_table(run.output, "v_de", 8);
+    EXPECT_GT(rows.size(), 5u);
+    if (rows.empty()) continue;
+    const double first_ke = rows.front()[2], last_ke = rows.back()[2], last_de = rows.back()[5];
     out.energy_change = last_de;
     out.ke_ratio = last_ke / first_ke;
   }
@@ -228,9 +222,10 @@ TEST(LmpInterfaceDynamics, PulseThroughADensityJumpTransmitsAndReflectsAsAcousti
 {
   for (const char* mode : {"dsph", "adaptive"}) {
     const WaveRun w = run_wave(mode);
-    std::printf("measured: problem B, %s continuity: T %.4f (theory 1.6, %+.2f %%), R %.4f (theory 0.6, %+.2f %%), "
-                "energy change %.3g, kinetic energy end/start %.4f (0.5)\n",
-                mode, w.T, 100.0 * (w.T / 1.6 - 1.0), w.R, 100.0 * (w.R / 0.6 - 1.0), w.energy_change, w.ke_ratio);
+    std::printf(
+        "measured: problem B, %s continuity: T %.4f (theory 1.6, %+.2f %%), R %.4f (theory 0.6, %+.2f %%), "
+        "energy change %.3g, kinetic energy end/start %.4f (0.5)\n",
+        mode, w.T, 100.0 * (w.T / 1.6 - 1.0), w.R, 100.0 * (w.R / 0.6 - 1.0), w.energy_change, w.ke_ratio);
     EXPECT_NEAR(w.T, 1.6, 0.03 * 1.6) << mode;
     EXPECT_NEAR(w.R, 0.6, 0.03 * 0.6) << mode;
     EXPECT_LT(std::fabs(w.energy_change), 1e-10) << mode;
@@ -290,28 +285,13 @@ std::vector<ContactRow> run_disc(const std::string& contact)
   const auto run = dsph_test::run_lmp(1, dir, "disc", script);
   EXPECT_EQ(run.status, 0) << run.output;
   std::vector<ContactRow> rows;
-  std::istringstream in(run.output);
-  std::string line;
-  bool inside = false;
-  while (std::getline(in, line)) {
-    if (line.find("c_fdisc") != std::string::npos) {
-      inside = true;
-      continue;
-    }
-    if (line.rfind("Loop time", 0) == 0 || line.rfind("Fix halt", 0) == 0) inside = false;
-    if (!inside) continue;
-    std::istringstream words(line);
-    std::vector<double> v;
-    double x;
-    while (words >> x) v.push_back(x);
-    if (v.size() == 12) rows.push_back({v[1], v[7], v[9]});
-  }
+  for (const auto& v : thermo_table(run.output, "c_fdisc", 12)) rows.push_back({v[1], v[7], v[9]});
   return rows;
 }
 
 }  // namespace
 
-TEST(LmpInterfaceDynamics, DiscRebouncesFromThePlateWithContactAndSticksBonded)
+TEST(LmpInterfaceDynamics, DiscReboundsFromThePlateWithContactAndSticksBonded)
 {
   const auto rows = run_disc("yes");
   ASSERT_GT(rows.size(), 20u);
@@ -335,9 +315,10 @@ TEST(LmpInterfaceDynamics, DiscRebouncesFromThePlateWithContactAndSticksBonded)
       pull_after = std::min(pull_after, r.force);
       push_after = std::max(push_after, r.force);
     }
-  std::printf("measured: disc at 5 m/s, contact yes: rebounds at %.4f m/s, contact force peak %.4g N, parted at %.3g "
-              "s; after that the largest pull %.3g N and push %.3g N (grazing as the plate rings)\n",
-              rows.back().vy, peak, parted, pull_after, push_after);
+  std::printf(
+      "measured: disc at 5 m/s, contact yes: rebounds at %.4f m/s, contact force peak %.4g N, parted at %.3g "
+      "s; after that the largest pull %.3g N and push %.3g N (grazing as the plate rings)\n",
+      rows.back().vy, peak, parted, pull_after, push_after);
   EXPECT_GT(rows.back().vy, 0.1);
   EXPECT_GT(parted, 0.0);
   EXPECT_GT(pull_after, -1e-9 * peak);
@@ -347,9 +328,10 @@ TEST(LmpInterfaceDynamics, DiscRebouncesFromThePlateWithContactAndSticksBonded)
   double pull = 0.0, bonded_peak = 0.0;
   for (const auto& r : bonded) pull = std::min(pull, r.force);
   const double bonded_parted = parted_at(bonded, bonded_peak);
-  std::printf("measured: disc at 5 m/s, bonded: ends at %.4f m/s, largest pull of the plate on the disc %.4g N, "
-              "parted: %s\n",
-              bonded.back().vy, pull, bonded_parted < 0.0 ? "never" : "yes");
+  std::printf(
+      "measured: disc at 5 m/s, bonded: ends at %.4f m/s, largest pull of the plate on the disc %.4g N, "
+      "parted: %s\n",
+      bonded.back().vy, pull, bonded_parted < 0.0 ? "never" : "yes");
   EXPECT_LT(bonded_parted, 0.0);
   EXPECT_LT(pull, -0.01 * bonded_peak);
 }

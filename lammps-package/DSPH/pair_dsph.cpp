@@ -1002,12 +1002,22 @@ void PairDSPH::add_interface_velocity(const std::vector<Sum> &sums, bool any_own
     return xji;
   };
 
+  // The pairs with an interface atom at one end (a small part of all pairs): every pass
+  // below needs only those.
+  interface_pairs.clear();
+  for (std::size_t p = 0; p < pair_count; ++p) {
+    const int i = pair_terms[p].i, j = pair_terms[p].j;
+    if (fix->state[i][FixDSPH::INTERFACE] == 1.0 ||
+        (j < nlocal && fix->state[j][FixDSPH::INTERFACE] == 1.0) || material[i] != material[j])
+      interface_pairs.push_back(p);
+  }
+
   // The interface normal of every local interface atom, towards the other materials: the
   // kernel-weighted mean direction of its foreign neighbours.  (Where the interface meets a
   // free surface it leans along the surface, and the interface point is approximate.)
   if (static_cast<int>(interface_normal.size()) < nlocal * 3) interface_normal.resize(nlocal * 3);
   for (int k = 0; k < nlocal * 3; ++k) interface_normal[k] = 0.0;
-  for (std::size_t p = 0; p < pair_count; ++p) {
+  for (const std::size_t p : interface_pairs) {
     const PairTerm &pair = pair_terms[p];
     const int i = pair.i, j = pair.j;
     if (material[i] == material[j]) continue;
@@ -1032,7 +1042,7 @@ void PairDSPH::add_interface_velocity(const std::vector<Sum> &sums, bool any_own
     else
       interface_fronts[2 * i + 1] = MIN(interface_fronts[2 * i + 1], along);
   };
-  for (std::size_t p = 0; p < pair_count; ++p) {
+  for (const std::size_t p : interface_pairs) {
     const PairTerm &pair = pair_terms[p];
     const int i = pair.i, j = pair.j;
     const bool i_interface = fix->state[i][FixDSPH::INTERFACE] == 1.0;
@@ -1066,7 +1076,7 @@ void PairDSPH::add_interface_velocity(const std::vector<Sum> &sums, bool any_own
     side.distance = interface_distance[i];
     return side;
   };
-  for (std::size_t p = 0; p < pair_count; ++p) {
+  for (const std::size_t p : interface_pairs) {
     const PairTerm &pair = pair_terms[p];
     const int i = pair.i, j = pair.j;
     if (material[i] == material[j] || pair.dw_over_r == 0.0) continue;

@@ -122,8 +122,10 @@ void FixDSPH::setup_pre_force(int /*vflag*/)
     // final_integrate added after them (setup() adds it back).
     esph[i] -= end[PENDING_ENERGY];
   }
-  // The strain rate, spin and interface flags of the state as it is (outputs; the state
-  // advances only in pre_force).
+  // Density summation: the summed density of the state as it is (the calibration of atoms
+  // not summed before makes it their input density).  Then the strain rate, spin and
+  // interface flags (outputs; the state advances only in pre_force).
+  pair->sum_density();
   pair->compute_velocity_gradient();
 }
 

@@ -33,8 +33,9 @@ class FixDSPH : public Fix {
   };
   // The private per-atom part: the velocity at the end of the last step and whether it is
   // set, to tell a continued run (keep vest) from changed velocities (vest = v); and the
-  // energy final_integrate added after the last forces (half a step of their work).
-  enum { PENDING_ENERGY = 4, NPRIVATE = 5 };
+  // energy final_integrate added after the last forces (half a step of their work); and
+  // the density summation's calibration (0 until the atom's first summation).
+  enum { PENDING_ENERGY = 4, DENSITY_CALIBRATION = 5, NPRIVATE = 6 };
 
   FixDSPH(class LAMMPS *, int, char **);
   ~FixDSPH() override;
@@ -49,6 +50,7 @@ class FixDSPH : public Fix {
   double compute_vector(int) override;
 
   double memory_usage() override;
+  double &density_calibration(int i) { return end_velocity[i][DENSITY_CALIBRATION]; }
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
   void set_arrays(int) override;

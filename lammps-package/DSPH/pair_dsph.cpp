@@ -53,7 +53,8 @@ double spacing_of(double volume, int dim)
 PairDSPH::PairDSPH(LAMMPS *lmp) :
     Pair(lmp), cutoff(0.0), interface_method(dsph::Method::dsph),
     jump_threshold(dsph::kDefaultJumpThreshold), summation(false), stress_form(StressForm::AUTO),
-    pressure_only(false), interface_velocity(true), contact(false), viscosity_alpha(0.0),
+    pressure_only(false), interface_velocity(true), contact(false),
+    calibration_choice(CalibrationChoice::AUTO), summation_calibration(false), viscosity_alpha(0.0),
     viscosity_beta(0.0), artificial_stress_epsilon(0.0), xsph_epsilon(0.0), fix(nullptr),
     half_list(nullptr), pair_count(0), pair_terms_current(false), pair_terms_step(-1), nmax(0),
     material(nullptr), volume(nullptr), pressure(nullptr), sound_speed(nullptr),
@@ -84,7 +85,7 @@ PairDSPH::~PairDSPH()
 /* ----------------------------------------------------------------------
    pair_style dsph cutoff [interface M] [jump_threshold T] [density continuity|summation]
      [stress_form squared|product] [viscosity alpha beta] [artificial_stress eps] [xsph eps]
-     [interface_velocity yes|no]
+     [interface_velocity yes|no] [contact yes|no] [summation_calibration yes|no|auto]
 ------------------------------------------------------------------------- */
 
 void PairDSPH::settings(int narg, char **arg)
@@ -99,6 +100,7 @@ void PairDSPH::settings(int narg, char **arg)
   stress_form = StressForm::AUTO;
   interface_velocity = true;
   contact = false;
+  calibration_choice = CalibrationChoice::AUTO;
   viscosity_alpha = viscosity_beta = 0.0;
   artificial_stress_epsilon = xsph_epsilon = 0.0;
 
@@ -155,6 +157,15 @@ void PairDSPH::settings(int narg, char **arg)
                    "Unknown pair style dsph stress_form {} (allowed: squared, product, auto)",
                    form);
       iarg += 2;
+    } else if (keyword == "summation_calibration") {
+      need(1);
+      const std::string value = arg[iarg + 1];
+      if (value == "auto")
+        calibration_choice = CalibrationChoice::AUTO;
+      else
+        calibration_choice = utils::logical(FLERR, value, false, lmp) == 1 ? CalibrationChoice::YES
+                                                                           : CalibrationChoice::NO;
+      iarg += 2;
     } else if (keyword == "contact") {
       need(1);
       contact = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
@@ -187,10 +198,19 @@ void PairDSPH::settings(int narg, char **arg)
       error->all(
           FLERR, iarg,
           "Unknown pair style dsph keyword {} (allowed: interface, jump_threshold, "
-          "interface_velocity, contact, density, stress_form, viscosity, artificial_stress, xsph)",
+          "interface_velocity, contact, density, summation_calibration, stress_form, viscosity, "
+          "artificial_stress, xsph)",
           keyword);
     }
   }
+  // auto: dsph and adaptive, whose sums at an interface take the own material alone, so
+  // that the input state differs from the first sum only by the lattice's kernel sum.  The
+  // sums of isph and cspm mix the materials at an interface, and a calibration would carry
+  // that mixing with the atoms (measured in the shock tube: contact error 2.2-3 times).
+  summation_calibration =
+      calibration_choice == CalibrationChoice::YES ||
+      (calibration_choice == CalibrationChoice::AUTO &&
+       (interface_method == dsph::Method::dsph || interface_method == dsph::Method::adaptive));
   if (have_threshold && interface_method != dsph::Method::adaptive)
     error->all(FLERR, "Pair style dsph keyword jump_threshold applies to interface adaptive only");
 }
@@ -512,6 +532,25 @@ template <class Visit> void PairDSPH::build_pair_terms(Visit &&visit)
   pair_terms_step = update->ntimestep;
 }
 
+/* ----------------------------------------------------------------------
+   The density of local atom i from its summed value: the summed value times the atom's
+   calibration, which its first summation sets to make the input density come out.  A
+   lattice's kernel sum is not exactly 1 / V (and an isph sum at a free surface not at
+   all): without it, the first summation would replace the density the input set at rest
+   by one with a pressure, which the run then releases as motion.
+------------------------------------------------------------------------- */
+
+void PairDSPH::set_summed_density(int i, double summed)
+{
+  if (!summation_calibration) {
+    atom->rho[i] = summed;
+    return;
+  }
+  double &calibration = fix->density_calibration(i);
+  if (calibration == 0.0 && summed > 0.0) calibration = atom->rho[i] / summed;
+  atom->rho[i] = calibration * summed;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairDSPH::sum_density()
@@ -547,7 +586,7 @@ template <int D> void PairDSPH::sum_density_in()
         gather_pair_sums<D, 1, dsph::kValueSums>(kernel, summed_density, 1, !pair_terms_fresh());
     for (int ii = 0; ii < half_list->inum; ++ii) {
       const int i = half_list->ilist[ii];
-      atom->rho[i] = sums[i].finish(dsph::Method::isph, Field(summed_density[i])).f(0);
+      set_summed_density(i, sums[i].finish(dsph::Method::isph, Field(summed_density[i])).f(0));
     }
     return;
   }
@@ -562,11 +601,11 @@ template <int D> void PairDSPH::sum_density_in()
     if (interface_method == dsph::Method::adaptive && sums[i].foreign.count > 0) {
       // The adaptive choice needs the neighbours again (the own-material model fit).
       const int jnum = gather_candidates(i);
-      atom->rho[i] = dsph::approximate(kernel, interface_method, view, i, candidates.data(), jnum,
-                                       -1, jump_threshold)
-                         .f;
+      set_summed_density(i, dsph::approximate(kernel, interface_method, view, i, candidates.data(),
+                                              jnum, -1, jump_threshold)
+                                .f);
     } else {
-      atom->rho[i] = sums[i].finish(interface_method, fi).f(0);
+      set_summed_density(i, sums[i].finish(interface_method, fi).f(0));
     }
   }
 }

@@ -70,6 +70,9 @@ class PairDSPH : public Pair {
   bool pressure_only;         // no deviatoric or artificial stress anywhere (set in init_style)
   bool interface_velocity;    // DSPH gradients see the interface velocity of foreign pairs
   bool contact;               // different materials touch (push only) instead of bonding
+  enum class CalibrationChoice { NO, YES, AUTO };
+  CalibrationChoice calibration_choice;
+  bool summation_calibration;    // summation keeps each atom's input density as reference
   double viscosity_alpha, viscosity_beta;
   double artificial_stress_epsilon;
   double xsph_epsilon;
@@ -146,6 +149,7 @@ class PairDSPH : public Pair {
                    bool build);
   void point_volume(int i);
   void point_eos(int i);
+  void set_summed_density(int i, double summed);
   void point_state(int i);
   void read_materials(const std::string &file, const std::vector<std::string> &names);
 };

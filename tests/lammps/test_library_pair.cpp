@@ -220,15 +220,16 @@ double interface_density_error(const std::vector<AtomRecord>& atoms)
 
 // Summation with dsph keeps each fluid's density at the interface: an interface particle
 // gets exactly the density of its own fluid's bulk (m n with the lattice's number density
-// n), and the heavy/light ratio stays the mass ratio.  (The first summation happens at
-// step 1, before anything has moved: the input densities give zero pressure.)
+// n), and the heavy/light ratio stays the mass ratio.  (Without the calibration, which would
+// keep the input densities; the summation of the run's set-up, run 0, is measured.)
 TEST(PairDsphDensity, SummationWithDsphIsExactAtTheInterfaceOfFluidsAtRest)
 {
   LammpsSession lmp;
-  ASSERT_EQ(lmp.command(dsph_test::two_layer_block(0.0, 2.0, 1.0, true) +
-                        "pair_style dsph 2.6 interface dsph density summation\npair_coeff * * " + materials_file() +
-                        " heavy light\nfix int all dsph\nfix 2d all enforce2d\ntimestep 0.01\nrun 1\n"),
-            "");
+  ASSERT_EQ(
+      lmp.command(dsph_test::two_layer_block(0.0, 2.0, 1.0, true) +
+                  "pair_style dsph 2.6 interface dsph density summation summation_calibration no\npair_coeff * * " +
+                  materials_file() + " heavy light\nfix int all dsph\nfix 2d all enforce2d\ntimestep 0.01\nrun 0\n"),
+      "");
   const auto atoms = records(lmp);
   // The bulk of each fluid: particles created at (10, 4) and (10, 15), a support and more
   // from every edge and from the interface.
@@ -268,7 +269,7 @@ TEST(PairDsphDensity, SummationFollowsCompression)
                           "lattice sq 1.1080332409972299\nregion box block 0 20 0 20 -0.5 0.5\ncreate_box 2 box\n"
                           "create_atoms 1 box\nregion upper block INF INF 10 INF INF INF\nset region upper type 2\n"
                           "mass 1 2.0\nmass 2 1.0\nset type 1 sph/rho 2.0\nset type 2 sph/rho 1.0\n"
-                          "pair_style dsph 2.6 density summation interface " +
+                          "pair_style dsph 2.6 density summation summation_calibration no interface " +
                           std::string(method) + "\npair_coeff * * " + materials_file() +
                           " heavy light\nfix int all dsph\nfix 2d all enforce2d\ntimestep 0.001\nrun 1\n"),
               "");
@@ -282,6 +283,55 @@ TEST(PairDsphDensity, SummationFollowsCompression)
                 worst);
     EXPECT_LT(worst, 0.01) << method;
   }
+}
+
+// With the calibration the first summation keeps the input density, whatever the lattice's
+// kernel sum, and the sum follows compression from there: the lattice above, with the input
+// densities of an uncompressed one, at rest (run 1), then squeezed by 1 % in x (the
+// density rises by 1 % of its input value).  The default (auto) calibrates dsph and
+// adaptive only.
+double calibrated_rest_deviation(const std::string& method, const std::string& options, double* squeezed_out)
+{
+  LammpsSession lmp;
+  EXPECT_EQ(lmp.command("units lj\natom_style sph\natom_modify map array\ndimension 2\nboundary p p p\n"
+                        "lattice sq 1.1080332409972299\nregion box block 0 20 0 20 -0.5 0.5\ncreate_box 2 box\n"
+                        "create_atoms 1 box\nregion upper block INF INF 10 INF INF INF\nset region upper type 2\n"
+                        "mass 1 2.0\nmass 2 1.0\nset type 1 sph/rho 2.0\nset type 2 sph/rho 1.0\n"
+                        "pair_style dsph 2.6 density summation interface " +
+                        method + options + "\npair_coeff * * " + materials_file() +
+                        " heavy light\nfix int all dsph\nfix 2d all enforce2d\ntimestep 0.001\nrun 1\n"),
+            "");
+  double at_rest = 0.0;
+  for (const auto& r : records(lmp)) {
+    if (r.values[kFix + kInterface] == 1.0) continue;
+    const double input = r.type == 1 ? 2.0 : 1.0;
+    at_rest = std::max(at_rest, std::fabs(r.values[kRho] - input) / input);
+  }
+  EXPECT_EQ(lmp.command("change_box all x scale 0.99 remap\nrun 1\n"), "");
+  double squeezed = 0.0;
+  for (const auto& r : records(lmp)) {
+    if (r.values[kFix + kInterface] == 1.0) continue;
+    const double expected = (r.type == 1 ? 2.0 : 1.0) / 0.99;
+    squeezed = std::max(squeezed, std::fabs(r.values[kRho] - expected) / expected);
+  }
+  if (squeezed_out) *squeezed_out = squeezed;
+  return at_rest;
+}
+
+TEST(PairDsphDensity, CalibratedSummationKeepsTheInputDensityAndFollowsCompression)
+{
+  for (const char* method : {"isph", "cspm", "dsph"}) {
+    double squeezed = 0.0;
+    const double at_rest = calibrated_rest_deviation(method, " summation_calibration yes", &squeezed);
+    std::printf(
+        "measured: %s calibrated summation, bulk deviation from the input density %.3g, after a 1 %% "
+        "squeeze from rho_input / 0.99 %.3g\n",
+        method, at_rest, squeezed);
+    EXPECT_LT(at_rest, 1e-12) << method;
+    EXPECT_LT(squeezed, 1e-3) << method;
+  }
+  EXPECT_LT(calibrated_rest_deviation("dsph", "", nullptr), 1e-12);
+  EXPECT_GT(calibrated_rest_deviation("isph", "", nullptr), 1e-3);
 }
 
 TEST(PairDsphThermo, AtRestNoStrainRateAndTheAcousticTimeStep)
@@ -322,10 +372,12 @@ TEST(PairDsphDensity, StockRhosumAndIsphSummationAreSmearedAtTheInterface)
     EXPECT_GT(stock_error, 0.1);
   }
   LammpsSession isph;
-  ASSERT_EQ(isph.command(dsph_test::two_layer_block(0.0, 2.0, 1.0) +
-                         "pair_style dsph 2.6 interface isph density summation\npair_coeff * * " + materials_file() +
-                         " heavy light\nfix int all dsph\nfix 2d all enforce2d\ntimestep 0.01\nrun 1\n"),
-            "");
+  ASSERT_EQ(
+      isph.command(dsph_test::two_layer_block(0.0, 2.0, 1.0) +
+                   "pair_style dsph 2.6 interface isph density summation summation_calibration no\n"
+                   "pair_coeff * * " +
+                   materials_file() + " heavy light\nfix int all dsph\nfix 2d all enforce2d\ntimestep 0.01\nrun 1\n"),
+      "");
   const double isph_error = interface_density_error(records(isph));
   std::printf("measured: pair dsph interface isph density error %.3g\n", isph_error);
   EXPECT_GT(isph_error, 0.1);

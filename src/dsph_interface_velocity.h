@@ -14,8 +14,9 @@
 //   v_i^L = v_i + theta_i L_i (x_j - x_i),   v_j^R = v_j + theta_j L_j (x_i - x_j),
 // with theta_i = d_i / (d_i + d_j) placing the interface point on the segment, d the
 // particles' distances from the interface (interface_distance() below; 1/2 and 1/2 for
-// the two rows next to a planar interface on a regular lattice, 3/2 and 1/2 one row on).  Their impedance-weighted
-// mean, the velocity of the acoustic Riemann problem between the two states without the traction term,
+// the two rows next to a planar interface on a regular lattice, 3/2 and 1/2 one row on).
+// Their impedance-weighted mean, the velocity of the acoustic Riemann problem between the
+// two states without the traction term,
 //   v*_ij = (Z_i v_i^L + Z_j v_j^R) / (Z_i + Z_j),   Z = rho c,
 // is the velocity of the interface point.  The gradient of i then takes the foreign pairs
 // as interface points of known velocity:

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The table of examples/multilayer-impact: one row per run (MODE:DENSITY:WALL_S:LOG) from
+"""The table of examples/multilayer-impact: one row per run (MODE:DENSITY:LOG) from
 the thermo output of in.impact-2d (step time dt ke c_esum v_etot c_emin c_tipy c_rodv ...):
 whether the run reached t_end, the largest relative change of the total energy (kinetic +
 internal), the lowest per-atom and the final summed internal energy, the rod tip and the

@@ -30,7 +30,7 @@ using namespace FixConst;
 FixDSPH::FixDSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), state(nullptr), interface_count(0), fallback_count(0),
     max_strain_rate(0.0), min_crossing_time(INFINITY), cfl(0.3), adjust_dt(false),
-    end_velocity(nullptr), pair(nullptr), global{0.0, 0.0, 0.0, 0.0}, global_step(-1)
+    private_state(nullptr), pair(nullptr), global{0.0, 0.0, 0.0, 0.0}, global_step(-1)
 {
   if (!atom->rho_flag || !atom->esph_flag || !atom->vest_flag)
     error->all(FLERR, "Fix dsph requires atom_style sph (per-atom rho, esph and vest)");
@@ -74,14 +74,16 @@ FixDSPH::~FixDSPH()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(state);
-  memory->destroy(end_velocity);
+  memory->destroy(private_state);
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixDSPH::setmask()
 {
-  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
+  int mask = INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE;
+  if (adjust_dt) mask |= END_OF_STEP;
+  return mask;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -111,7 +113,7 @@ void FixDSPH::setup_pre_force(int /*vflag*/)
   double **vest = atom->vest;
   double *esph = atom->esph;
   for (int i = 0; i < atom->nlocal; ++i) {
-    double *end = end_velocity[i];
+    double *end = private_state[i];
     const bool continued =
         end[3] == 1.0 && end[0] == v[i][0] && end[1] == v[i][1] && end[2] == v[i][2];
     if (!continued) {
@@ -240,12 +242,24 @@ void FixDSPH::final_integrate()
       const double dtfm = dtf / mass[type[i]];
       const double correction = work_correction(i, dtfm);
       for (int a = 0; a < 3; ++a) v[i][a] += dtfm * f[i][a];
-      end_velocity[i][PENDING_ENERGY] = half_dt * (desph[i] - correction);
-      esph[i] += end_velocity[i][PENDING_ENERGY];
+      private_state[i][PENDING_ENERGY] = half_dt * (desph[i] - correction);
+      esph[i] += private_state[i][PENDING_ENERGY];
     }
-    for (int a = 0; a < 3; ++a) end_velocity[i][a] = v[i][a];
-    end_velocity[i][3] = 1.0;
+    for (int a = 0; a < 3; ++a) private_state[i][a] = v[i][a];
+    private_state[i][3] = 1.0;
   }
+}
+
+/* ----------------------------------------------------------------------
+   After the set-up forces: the half step of work setup_pre_force took out goes back, and
+   with adjust_dt the first step takes the stable time step of these forces.
+------------------------------------------------------------------------- */
+
+void FixDSPH::setup(int /*vflag*/)
+{
+  double *esph = atom->esph;
+  for (int i = 0; i < atom->nlocal; ++i) esph[i] += private_state[i][PENDING_ENERGY];
+  if (adjust_dt) apply_stable_time_step();
 }
 
 /* ----------------------------------------------------------------------
@@ -253,16 +267,9 @@ void FixDSPH::final_integrate()
    way fix dt/reset hands a new step to the other styles.
 ------------------------------------------------------------------------- */
 
-void FixDSPH::setup(int /*vflag*/)
-{
-  double *esph = atom->esph;
-  for (int i = 0; i < atom->nlocal; ++i) esph[i] += end_velocity[i][PENDING_ENERGY];
-  if (adjust_dt) apply_stable_time_step();
-}
-
 void FixDSPH::end_of_step()
 {
-  if (adjust_dt) apply_stable_time_step();
+  apply_stable_time_step();
 }
 
 void FixDSPH::apply_stable_time_step()
@@ -335,7 +342,7 @@ double FixDSPH::memory_usage()
 void FixDSPH::grow_arrays(int nmax)
 {
   memory->grow(state, nmax, NCOLUMNS, "fix_dsph:state");
-  memory->grow(end_velocity, nmax, NPRIVATE, "fix_dsph:end_velocity");
+  memory->grow(private_state, nmax, NPRIVATE, "fix_dsph:private_state");
   array_atom = state;
 }
 
@@ -344,7 +351,7 @@ void FixDSPH::grow_arrays(int nmax)
 void FixDSPH::copy_arrays(int i, int j, int /*delflag*/)
 {
   for (int k = 0; k < NCOLUMNS; ++k) state[j][k] = state[i][k];
-  for (int k = 0; k < NPRIVATE; ++k) end_velocity[j][k] = end_velocity[i][k];
+  for (int k = 0; k < NPRIVATE; ++k) private_state[j][k] = private_state[i][k];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -352,7 +359,7 @@ void FixDSPH::copy_arrays(int i, int j, int /*delflag*/)
 void FixDSPH::set_arrays(int i)
 {
   for (int k = 0; k < NCOLUMNS; ++k) state[i][k] = 0.0;
-  for (int k = 0; k < NPRIVATE; ++k) end_velocity[i][k] = 0.0;
+  for (int k = 0; k < NPRIVATE; ++k) private_state[i][k] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -361,7 +368,7 @@ int FixDSPH::pack_exchange(int i, double *buf)
 {
   int m = 0;
   for (int k = 0; k < NCOLUMNS; ++k) buf[m++] = state[i][k];
-  for (int k = 0; k < NPRIVATE; ++k) buf[m++] = end_velocity[i][k];
+  for (int k = 0; k < NPRIVATE; ++k) buf[m++] = private_state[i][k];
   return m;
 }
 
@@ -371,7 +378,7 @@ int FixDSPH::unpack_exchange(int nlocal, double *buf)
 {
   int m = 0;
   for (int k = 0; k < NCOLUMNS; ++k) state[nlocal][k] = buf[m++];
-  for (int k = 0; k < NPRIVATE; ++k) end_velocity[nlocal][k] = buf[m++];
+  for (int k = 0; k < NPRIVATE; ++k) private_state[nlocal][k] = buf[m++];
   return m;
 }
 
@@ -382,7 +389,7 @@ int FixDSPH::pack_restart(int i, double *buf)
   // buf[0] is the length, the convention every fix's unpack_restart relies on.
   int m = 1;
   for (int k = 0; k < NCOLUMNS; ++k) buf[m++] = state[i][k];
-  for (int k = 0; k < NPRIVATE; ++k) buf[m++] = end_velocity[i][k];
+  for (int k = 0; k < NPRIVATE; ++k) buf[m++] = private_state[i][k];
   buf[0] = m;
   return m;
 }
@@ -396,7 +403,7 @@ void FixDSPH::unpack_restart(int nlocal, int nth)
   for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
   m++;
   for (int k = 0; k < NCOLUMNS; ++k) state[nlocal][k] = extra[nlocal][m++];
-  for (int k = 0; k < NPRIVATE; ++k) end_velocity[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < NPRIVATE; ++k) private_state[nlocal][k] = extra[nlocal][m++];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -31,8 +31,8 @@ class FixDSPH : public Fix {
     XSPH = 18,              // 19-21: XSPH velocity correction
     NCOLUMNS = 21
   };
-  // The private per-atom part: the velocity at the end of the last step and whether it is
-  // set, to tell a continued run (keep vest) from changed velocities (vest = v); and the
+  // The private per-atom part: the velocity at the end of the last step (0-2) and whether it
+  // is set (3), to tell a continued run (keep vest) from changed velocities (vest = v); the
   // energy final_integrate added after the last forces (half a step of their work); and
   // the density summation's calibration (0 until the atom's first summation).
   enum { PENDING_ENERGY = 4, DENSITY_CALIBRATION = 5, NPRIVATE = 6 };
@@ -50,7 +50,7 @@ class FixDSPH : public Fix {
   double compute_vector(int) override;
 
   double memory_usage() override;
-  double &density_calibration(int i) { return end_velocity[i][DENSITY_CALIBRATION]; }
+  double &density_calibration(int i) { return private_state[i][DENSITY_CALIBRATION]; }
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
   void set_arrays(int) override;
@@ -69,8 +69,8 @@ class FixDSPH : public Fix {
 
  private:
   double cfl;
-  bool adjust_dt;           // each step takes the stable time step of the last forces
-  double **end_velocity;    // NPRIVATE per atom
+  bool adjust_dt;            // each step takes the stable time step of the last forces
+  double **private_state;    // NPRIVATE per atom
   PairDSPH *pair;
   double global[4];
   bigint global_step;

@@ -84,7 +84,7 @@ PairDSPH::~PairDSPH()
 
 /* ----------------------------------------------------------------------
    pair_style dsph cutoff [interface M] [jump_threshold T] [density continuity|summation]
-     [stress_form squared|product] [viscosity alpha beta] [artificial_stress eps] [xsph eps]
+     [stress_form squared|product|auto] [viscosity alpha beta] [artificial_stress eps] [xsph eps]
      [interface_velocity yes|no] [contact yes|no] [summation_calibration yes|no|auto]
 ------------------------------------------------------------------------- */
 
@@ -342,7 +342,7 @@ void PairDSPH::init_style()
           error->warning(FLERR,
                          "Pair style dsph stress_form squared with materials {} and {} (reference "
                          "density ratio {:.3g} > {}): the squared form is unstable at such an "
-                         "interface; stress_form product (the default) is not",
+                         "interface; stress_form product and auto (the default) are not",
                          materials[a].name, materials[b].name, ratio, kSquaredFormDensityRatio);
       }
   }
@@ -923,10 +923,9 @@ template <int D> void PairDSPH::compute_in()
     const double viscosity = dsph::monaghan_viscosity(
         viscosity_alpha, viscosity_beta, cutoff, vij.dot(xij), xij.squaredNorm(),
         0.5 * (sound_speed[i] + sound_speed[j]), 0.5 * (rho[i] + rho[j]));
-    // The force and the work rates of the two atoms: each atom takes the work of its own
-    // stress term (its sigma : strain rate of the pair, the internal energy consistent with
-    // its stress) and half of the viscous and artificial terms; together they are minus the
-    // work of the pair force, so that energy is conserved.
+    // The force and the work rates of the two atoms: half of the pair force's work each
+    // (together minus its work, so that energy is conserved; docs/choices.md measures the
+    // split by each atom's own stress against it).
     const bool product = product_form[material[i] * nmaterials + material[j]] != 0;
     const double weight_i = product ? inverse_density[j] : inverse_density[i];
     const double weight_j = product ? inverse_density[i] : inverse_density[j];
@@ -1041,15 +1040,15 @@ void PairDSPH::add_interface_velocity(const std::vector<Sum> &sums, bool any_own
     return xji;
   };
 
-  // The pairs with an interface atom at one end (a small part of all pairs): every pass
-  // below needs only those.
+  // The pairs with a local interface atom at one end (a small part of all pairs; every
+  // pair of different materials is one, i being local): every pass below needs only those.
+  const auto is_interface = [&](int i) {
+    return i < nlocal && fix->state[i][FixDSPH::INTERFACE] == 1.0;
+  };
   interface_pairs.clear();
-  for (std::size_t p = 0; p < pair_count; ++p) {
-    const int i = pair_terms[p].i, j = pair_terms[p].j;
-    if (fix->state[i][FixDSPH::INTERFACE] == 1.0 ||
-        (j < nlocal && fix->state[j][FixDSPH::INTERFACE] == 1.0) || material[i] != material[j])
+  for (std::size_t p = 0; p < pair_count; ++p)
+    if (is_interface(pair_terms[p].i) || is_interface(pair_terms[p].j))
       interface_pairs.push_back(p);
-  }
 
   // The interface normal of every local interface atom, towards the other materials: the
   // kernel-weighted mean direction of its foreign neighbours.  (Where the interface meets a
@@ -1082,14 +1081,10 @@ void PairDSPH::add_interface_velocity(const std::vector<Sum> &sums, bool any_own
       interface_fronts[2 * i + 1] = MIN(interface_fronts[2 * i + 1], along);
   };
   for (const std::size_t p : interface_pairs) {
-    const PairTerm &pair = pair_terms[p];
-    const int i = pair.i, j = pair.j;
-    const bool i_interface = fix->state[i][FixDSPH::INTERFACE] == 1.0;
-    const bool j_interface = j < nlocal && fix->state[j][FixDSPH::INTERFACE] == 1.0;
-    if (!i_interface && !j_interface) continue;
+    const int i = pair_terms[p].i, j = pair_terms[p].j;
     const VecD xji = xji_of(i, j);
-    if (i_interface) add_front(i, j, xji);
-    if (j_interface) add_front(j, i, VecD(-xji));
+    if (is_interface(i)) add_front(i, j, xji);
+    if (is_interface(j)) add_front(j, i, VecD(-xji));
   }
   for (int i = 0; i < nlocal + atom->nghost; ++i) interface_distance[i] = 0.0;
   for (int ii = 0; ii < half_list->inum; ++ii) {
@@ -1229,6 +1224,7 @@ double PairDSPH::memory_usage()
   bytes += static_cast<double>(gap_sums.capacity() + interface_normal.capacity() +
                                interface_fronts.capacity()) *
            sizeof(double);
+  bytes += static_cast<double>(interface_pairs.capacity()) * sizeof(std::size_t);
   std::apply(
       [&](const auto &...sums) {
         ((bytes += static_cast<double>(sums.capacity()) * sizeof(sums[0])), ...);

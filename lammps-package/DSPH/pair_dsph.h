@@ -46,7 +46,7 @@ class PairDSPH : public Pair {
 
   // The velocity gradient from the current velocities (fix dsph's pre_force and set-up).
   void compute_velocity_gradient();
-  // Density by summation, for fix dsph's pre_force (no-op with density continuity).
+  // Density by summation, for fix dsph's pre_force and set-up (no-op with continuity).
   void sum_density();
   const dsph::Material &material_of_type(int itype) const
   {

@@ -67,8 +67,8 @@ PairDSPH::PairDSPH(LAMMPS *lmp) :
     inverse_density(nullptr), stress_over_rho(nullptr), artificial(nullptr),
     summed_density(nullptr), velocity_gradient(nullptr), own_material(nullptr),
     at_interface(nullptr), interface_distance(nullptr), pair_force(nullptr),
-    own_correction(nullptr), all_correction(nullptr), work_split(WorkSplit::AUTO),
-    consistent_split(false)
+    own_correction(nullptr), all_correction(nullptr), cooling_scale(nullptr),
+    work_split(WorkSplit::AUTO), consistent_split(false)
 {
   restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
   one_coeff = 1;
@@ -96,7 +96,7 @@ PairDSPH::~PairDSPH()
      [stress_form squared|product|auto|corrected] [viscosity alpha beta] [artificial_stress eps] [xsph eps]
      [interface_velocity yes|no] [density_rate own|all] [contact yes|no|MAT1 MAT2]
      [summation_calibration yes|no|auto]
-     [summation_form number|mass] [work_split half|own|auto]
+     [summation_form number|mass] [work_split half|own|auto|afford]
 ------------------------------------------------------------------------- */
 
 void PairDSPH::settings(int narg, char **arg)
@@ -180,7 +180,7 @@ void PairDSPH::settings(int narg, char **arg)
       iarg += 2;
     } else if (keyword == "work_split") {
       need(1);
-      work_split = static_cast<WorkSplit>(choice_of(iarg + 1, {"half", "own", "auto"}));
+      work_split = static_cast<WorkSplit>(choice_of(iarg + 1, {"half", "own", "auto", "afford"}));
       iarg += 2;
     } else if (keyword == "summation_form") {
       need(1);
@@ -480,6 +480,7 @@ void PairDSPH::destroy_work_arrays()
   memory->destroy(pair_force);
   memory->destroy(own_correction);
   memory->destroy(all_correction);
+  memory->destroy(cooling_scale);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -504,6 +505,7 @@ void PairDSPH::grow_work_arrays()
   memory->create(pair_force, nmax, 3, "dsph:pair_force");
   memory->create(own_correction, nmax, 9, "dsph:own_correction");
   memory->create(all_correction, nmax, 9, "dsph:all_correction");
+  memory->create(cooling_scale, nmax, "dsph:cooling_scale");
 }
 
 /* ----------------------------------------------------------------------
@@ -1073,6 +1075,10 @@ template <int D> void PairDSPH::compute_in()
   VecD force_current = VecD::Zero();
   double desph_current = 0.0;
   for (int i = 0; i < nlocal; ++i) pair_force[i][0] = pair_force[i][1] = pair_force[i][2] = 0.0;
+  const bool limited_cooling =
+      consistent_split && work_split == WorkSplit::AFFORD && interface_method != dsph::Method::cspm;
+  cooling_pairs.clear();
+  if (limited_cooling) std::fill(cooling_scale, cooling_scale + nlocal, 0.0);
   const auto store_current = [&]() {
     if (current < 0) return;
     for (int a = 0; a < D; ++a) {
@@ -1163,11 +1169,18 @@ template <int D> void PairDSPH::compute_in()
       work_i = -(heat_i + share_of(heat_i, heat_j) * (total - heat_i - heat_j));
       work_j = force.dot(vij) - work_i;
     } else if (consistent_split && !in_contact(i, j)) {
-      // An interface pair of dsph or adaptive: its heating half and half, its cooling drawn
-      // from the two atoms as they hold internal energy, so that the work DSPH's own-material
-      // strain rates do not account for cannot cool an atom below zero.
+      // An interface pair of dsph or adaptive: its heating half and half.  auto draws its
+      // cooling from the two atoms as they hold internal energy, so that the work DSPH's
+      // own-material strain rates do not account for cannot cool an atom below zero.
+      // afford shares it half and half as far as each atom can afford its half within the
+      // step, which needs every pair's cooling first (after this loop, with the ghosts').
       const double total = -force.dot(vij);
-      if (total < 0.0) {
+      if (total < 0.0 && limited_cooling) {
+        cooling_pairs.push_back({p, total});
+        cooling_scale[i] -= 0.5 * total;
+        if (j_local) cooling_scale[j] -= 0.5 * total;
+        work_i = work_j = 0.0;
+      } else if (total < 0.0) {
         work_i = -share_of(std::max(esph[i], 0.0), std::max(esph[j], 0.0)) * total;
         work_j = force.dot(vij) - work_i;
       }
@@ -1210,6 +1223,7 @@ template <int D> void PairDSPH::compute_in()
   }
   store_current();
   pair_terms_current = false;    // positions move before the next use
+  if (limited_cooling) share_interface_cooling(nlocal, esph, desph);
 
   double min_crossing_time = INFINITY;
   for (int ii = 0; ii < half_list->inum; ++ii) {
@@ -1222,6 +1236,38 @@ template <int D> void PairDSPH::compute_in()
     if (signal > 0.0) min_crossing_time = MIN(min_crossing_time, h / signal);
   }
   fix->min_crossing_time = min_crossing_time;
+}
+
+/* ----------------------------------------------------------------------
+   work_split afford: the cooling of the interface pairs of dsph and adaptive (-F.v_ij < 0),
+   shared between the two atoms.  Half and half, as their heating, while both can afford
+   their half within the step; an atom whose halves of all its interface pairs' cooling
+   would take more than the internal energy it holds pays only the fraction it can afford,
+   its partners the rest (shares in proportion to the two fractions).  auto's cooling drawn
+   by the energy the atoms hold lets one atom's plastic heat pay for another's elastic
+   release (the bimetal Taylor bar stops in its rebound); half and half alone cools atoms
+   that hold nothing far below zero (the penetration).  On entry cooling_scale holds each
+   local atom's half shares of its pairs' cooling (a power, > 0).
+------------------------------------------------------------------------- */
+
+void PairDSPH::share_interface_cooling(int nlocal, const double *esph, double *desph)
+{
+  const double dt = update->dt;
+  for (int i = 0; i < nlocal; ++i) {
+    const double demand = cooling_scale[i] * dt;    // energy its halves take in a step
+    const double held = std::max(esph[i], 0.0);
+    cooling_scale[i] = demand <= held ? 1.0 : held / demand;
+  }
+  comm_stage = CommStage::COOLING;
+  comm->forward_comm(this, 1);
+  comm_stage = CommStage::STATE;
+  for (const auto &[p, total] : cooling_pairs) {
+    const int i = pair_terms[p].i, j = pair_terms[p].j;
+    const double scale_i = cooling_scale[i], scale_j = cooling_scale[j];
+    const double share_i = scale_i + scale_j > 0.0 ? scale_i / (scale_i + scale_j) : 0.5;
+    desph[i] += share_i * total;
+    if (j < nlocal) desph[j] += (1.0 - share_i) * total;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -1435,6 +1481,10 @@ int PairDSPH::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/
     for (int k = 0; k < n; ++k) buf[m++] = volume[list_[k]];
     return m;
   }
+  if (comm_stage == CommStage::COOLING) {
+    for (int k = 0; k < n; ++k) buf[m++] = cooling_scale[list_[k]];
+    return m;
+  }
   if (comm_stage == CommStage::VELOCITY) {
     for (int k = 0; k < n; ++k) {
       for (int a = 0; a < 3; ++a) buf[m++] = atom->v[list_[k]][a];
@@ -1477,6 +1527,10 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; ++i) volume[i] = buf[m++];
     return;
   }
+  if (comm_stage == CommStage::COOLING) {
+    for (int i = first; i < first + n; ++i) cooling_scale[i] = buf[m++];
+    return;
+  }
   if (comm_stage == CommStage::VELOCITY) {
     for (int i = first; i < first + n; ++i) {
       for (int a = 0; a < 3; ++a) atom->v[i][a] = buf[m++];
@@ -1513,7 +1567,7 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
 
 double PairDSPH::memory_usage()
 {
-  double bytes = static_cast<double>(nmax) * (sizeof(int) + 30 * sizeof(double) + sizeof(int));
+  double bytes = static_cast<double>(nmax) * (sizeof(int) + 31 * sizeof(double) + sizeof(int));
   bytes += static_cast<double>(gap_sums.capacity() + interface_normal.capacity() +
                                interface_fronts.capacity()) *
            sizeof(double);
@@ -1524,5 +1578,6 @@ double PairDSPH::memory_usage()
       },
       pair_sums);
   bytes += static_cast<double>(pair_terms.capacity()) * sizeof(PairTerm);
+  bytes += static_cast<double>(cooling_pairs.capacity()) * sizeof(cooling_pairs[0]);
   return bytes;
 }

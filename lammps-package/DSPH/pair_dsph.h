@@ -120,8 +120,9 @@ class PairDSPH : public Pair {
   // What a forward communication carries: the state ghosts need for the forces (rho, vest,
   // deviatoric stress); inside sum_density() the volumes; for the velocity gradient the
   // velocities, densities and energies, then the own gradients and interface distances;
-  // for stress_form corrected with cspm the correction matrices.
-  enum class CommStage { STATE, VOLUME, VELOCITY, GRADIENT, CORRECTION };
+  // for stress_form corrected with cspm the correction matrices; after the forces the
+  // interface atoms' affordable cooling fractions.
+  enum class CommStage { STATE, VOLUME, VELOCITY, GRADIENT, CORRECTION, COOLING };
   CommStage comm_stage = CommStage::STATE;
   int nmax;
   int *material;                 // per atom (local + ghost): material index
@@ -141,6 +142,11 @@ class PairDSPH : public Pair {
   // over its own material (DSPH's at an interface) and over all neighbours (CSPM's).
   double **own_correction;
   double **all_correction;
+  // Interface pairs' cooling (work_split afford, dsph and adaptive): per atom (local + ghost)
+  // the fraction of its half shares it can afford; the pairs (index, -F.v_ij) to share.
+  double *cooling_scale;
+  std::vector<std::pair<std::size_t, double>> cooling_pairs;
+  void share_interface_cooling(int nlocal, const double *esph, double *desph);
   std::vector<double> gap_sums;            // per local atom: the interface-velocity sums (D x D)
   std::vector<double> all_divergence;      // per local atom: CSPM's div v (density_rate all)
   std::vector<double> interface_normal;    // per local atom (3), towards other materials
@@ -170,9 +176,11 @@ class PairDSPH : public Pair {
   std::vector<int> moment_count;    // per local atom: particles in its own, all moments
   // work_split: half (each atom half of a pair's work) or own (each atom first its own
   // stress's power on its own strain rate, the rest of the pair's work by the two sizes);
-  // auto: own away from interfaces and with cspm, half for a pair with an interface atom of
-  // dsph or adaptive.  Corrected forces split by their own terms.
-  enum class WorkSplit { HALF, OWN, AUTO };    // in the keyword's order
+  // auto: own away from interfaces and with cspm; for a pair with an interface atom of dsph
+  // or adaptive the heating half and half, the cooling by the internal energy held; afford:
+  // as auto, but that cooling half and half as far as each atom can afford it in the step.
+  // Corrected forces split by their own terms.
+  enum class WorkSplit { HALF, OWN, AUTO, AFFORD };    // in the keyword's order
   WorkSplit work_split;
   bool consistent_split;    // the own split with forces that are not the gradient's adjoint
   template <int D, unsigned Sums> void velocity_gradient_in();

@@ -759,7 +759,7 @@ TEST(PairDsphErrors, UnknownStressForm)
                {"stress_form corrected applies to interface isph and cspm, not dsph"});
   expect_error(block_with("pair_style dsph 2.6 density summation summation_form volume\n"),
                {"summation_form volume", "number, mass"});
-  expect_error(block_with("pair_style dsph 2.6 work_split third\n"), {"work_split third", "half, own, auto"});
+  expect_error(block_with("pair_style dsph 2.6 work_split third\n"), {"work_split third", "half, own, auto, afford"});
   expect_error(block_with("pair_style dsph 2.6 density_rate some\n"), {"density_rate some", "own, all"});
 }
 

@@ -7,6 +7,7 @@
 // one rank and two give the same numbers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -19,12 +20,14 @@
 
 namespace {
 
-dsph_test::RunResult run_taylor_bar(int ranks, const std::string& mode, const std::string& dx, const std::string& t_end)
+dsph_test::RunResult run_taylor_bar(int ranks, const std::string& mode, const std::string& dx, const std::string& t_end,
+                                    const std::string& input = "in.taylor-bar")
 {
-  const std::string dir = dsph_test::work_dir("lmp-taylor-bar/" + mode + "-" + dx + "-np" + std::to_string(ranks));
+  const std::string dir =
+      dsph_test::work_dir("lmp-taylor-bar/" + input + "-" + mode + "-" + dx + "-np" + std::to_string(ranks));
   const std::string script = "variable mode string " + mode + "\nvariable dx string " + dx +
                              "\nvariable t_end string " + t_end + "\nvariable out string " + dir + "\n" +
-                             dsph_test::include_example("taylor-bar/in.taylor-bar");
+                             dsph_test::include_example("taylor-bar/" + input);
   return dsph_test::run_lmp(ranks, dir, "taylor-bar", script);
 }
 
@@ -76,4 +79,32 @@ TEST(LmpTaylorBar, OneAndTwoRanksAgree)
   std::printf("measured: Taylor bar, 1 rank vs 2 ranks at step %.0f, worst relative difference %.3g\n", last[0][0],
               worst);
   EXPECT_LT(worst, 1e-10);
+}
+
+// The bonded steel/copper rod with dsph at the example's R/dx = 6 and its work_split afford,
+// through the rebound (45-60 us), where work_split auto's interface cooling drawn from the
+// atom that holds plastic heat lets the rod's internal energy run negative and its kinetic
+// energy grow until a steel atom passes the Hugoniot limit: the run reaches 80 us, keeps the
+// energy, its internal energy stays positive, and its final length and foot radius are the
+// example's (examples/taylor-bar/README.md, bimetal table).
+TEST(LmpTaylorBar, BimetalDsphRunsThroughTheRebound)
+{
+  const auto run = run_taylor_bar(2, "dsph", "0.5333333e-3", "80e-6", "in.taylor-bimetal");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto numbers = dsph_test::closing_numbers(run.output, "taylor-bar");
+  ASSERT_TRUE(numbers.count("length")) << run.output;
+  const auto rows = dsph_test::thermo_table(run.output, "v_foot", 10);
+  ASSERT_GT(rows.size(), 1u) << run.output;
+  double lowest_internal = rows.front()[4];  // thermo column c_esum
+  for (const auto& row : rows) lowest_internal = std::min(lowest_internal, row[4]);
+  std::printf(
+      "measured: bimetal Taylor bar, dsph at R/dx = 6: %.0f steps to %.4g s, length %.5g m, foot radius %.5g m, "
+      "energy change %.3g, lowest internal energy %.4g J (of %.4g J at the end)\n",
+      numbers.at("steps"), numbers.at("time"), numbers.at("length"), numbers.at("foot_radius"),
+      numbers.at("energy_change"), lowest_internal, rows.back()[4]);
+  EXPECT_GE(numbers.at("time"), 80e-6);
+  EXPECT_LT(std::fabs(numbers.at("energy_change")), 1e-9);
+  EXPECT_GT(lowest_internal, -1e-6);
+  EXPECT_NEAR(numbers.at("length"), 23.22e-3, 0.01 * 23.22e-3);
+  EXPECT_NEAR(numbers.at("foot_radius"), 5.67e-3, 0.02 * 5.67e-3);
 }

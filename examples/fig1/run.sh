@@ -2,7 +2,7 @@
 # Fig. 1 of the seed paper in 2D and 3D, and the key point after a large deformation:
 # writes the tables (CSV + Markdown) and the figures (PNG) into $DSPH_OUT.
 # The large deformation includes the particles of a pair dsph run (in.sheared-block).
-# usage: DSPH_ROOT=/work/main DSPH_OUT=<dir> [DSPH_APPROX=<dsph-approx>] examples/fig1/run.sh
+# Called by ./dsph: run it from the repository root as `./dsph run fig1` (outputs in out/fig1/).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 : "${DSPH_ROOT:?set DSPH_ROOT to the project root}"

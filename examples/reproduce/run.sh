@@ -2,7 +2,7 @@
 # ./dsph run reproduce: every result of the paper reproduction (Table 1, Fig. 1 in 2D/3D
 # with the large deformation, the sensitivity sweep) into one folder, one subfolder per
 # example, then an index of every file: $DSPH_OUT/README.md.
-# usage: DSPH_ROOT=/work/main DSPH_OUT=<dir> [DSPH_APPROX=<dsph-approx>] examples/reproduce/run.sh
+# Called by ./dsph: run it from the repository root as `./dsph run reproduce` (outputs in out/reproduce/).
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 examples=$(dirname "$here")

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # ./dsph run sensitivity: the fading-jump sweep (ISPH, CSPM, DSPH, adaptive) and the adaptive
 # bound, written into $DSPH_OUT (tables as CSV and Markdown, three PNGs).
-# usage: DSPH_ROOT=/work/main DSPH_OUT=<dir> [DSPH_APPROX=<dsph-approx>] examples/sensitivity/run.sh
+# Called by ./dsph: run it from the repository root as `./dsph run sensitivity` (outputs in out/sensitivity/).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 : "${DSPH_ROOT:?set DSPH_ROOT to the project root}"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Table 1 of the seed paper: writes table1.csv and table1.md into $DSPH_OUT.
-# usage: DSPH_ROOT=/work/main DSPH_OUT=<dir> examples/table1/run.sh
+# Called by ./dsph: run it from the repository root as `./dsph run table1` (outputs in out/table1/).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 : "${DSPH_ROOT:?set DSPH_ROOT to the project root}"

@@ -33,7 +33,7 @@ LAST_SIDE_1 = 10  # ids 1..10 are material 1
 EVALUATED = (8, 9, 10)
 CHOICES = (("x_k1", "nearest"), ("x_k2", "second"), ("x_j", "self"))
 
-# Table 1 as printed (docs/table1-seed.csv), kept as strings: the printed digits decide
+# Table 1 as printed in the paper, kept as strings: the printed digits decide
 # what "matches" means.
 PAPER = {
     ("x_k1", "f"): ("1.1783", "-0.688", "-6.607"),

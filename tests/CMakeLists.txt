@@ -4,11 +4,12 @@ include(GoogleTest)
 set(DSPH_TEST_WORK_DIR ${CMAKE_BINARY_DIR}/test-work)
 file(MAKE_DIRECTORY ${DSPH_TEST_WORK_DIR})
 
-# Unit tests of the core.
+# Unit tests of the core.  NO_PRETTY_VALUES everywhere: a parameterised test is named by its
+# suite's name generator (CMake would otherwise append the printed parameter to the name).
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
 add_executable(dsph_unit_tests ${UNIT_TEST_SOURCES})
 target_link_libraries(dsph_unit_tests PRIVATE dsph_core GTest::gtest_main)
-gtest_discover_tests(dsph_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)
+gtest_discover_tests(dsph_unit_tests TEST_PREFIX "unit." NO_PRETTY_VALUES PROPERTIES LABELS unit)
 
 # The command-line tool, driven as a user drives it.
 file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
@@ -19,7 +20,7 @@ target_compile_definitions(dsph_cli_tests PRIVATE
   DSPH_APPROX_EXE="$<TARGET_FILE:dsph-approx>"
   DSPH_TEST_WORK_DIR="${DSPH_TEST_WORK_DIR}/cli")
 add_dependencies(dsph_cli_tests dsph-approx)
-gtest_discover_tests(dsph_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli)
+gtest_discover_tests(dsph_cli_tests TEST_PREFIX "cli." NO_PRETTY_VALUES PROPERTIES LABELS cli)
 
 if(TARGET dsphplugin)
   find_program(DSPH_MPIEXEC NAMES mpirun mpiexec REQUIRED)
@@ -38,7 +39,7 @@ if(TARGET dsphplugin)
   target_compile_definitions(dsph_lammps_library_tests PRIVATE ${LAMMPS_TEST_DEFINITIONS})
   target_include_directories(dsph_lammps_library_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   add_dependencies(dsph_lammps_library_tests dsphplugin dsph-approx)
-  gtest_discover_tests(dsph_lammps_library_tests TEST_PREFIX "lammps.library." PROPERTIES LABELS lammps)
+  gtest_discover_tests(dsph_lammps_library_tests TEST_PREFIX "lammps.library." NO_PRETTY_VALUES PROPERTIES LABELS lammps)
 
   # LAMMPS as a user runs it: lmp and mpirun -np 2, with the plugin.
   file(GLOB LMP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_lmp_*.cpp)
@@ -47,7 +48,7 @@ if(TARGET dsphplugin)
   target_compile_definitions(dsph_lammps_lmp_tests PRIVATE ${LAMMPS_TEST_DEFINITIONS})
   target_include_directories(dsph_lammps_lmp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   add_dependencies(dsph_lammps_lmp_tests dsphplugin dsph-approx)
-  gtest_discover_tests(dsph_lammps_lmp_tests TEST_PREFIX "lammps.lmp." PROPERTIES LABELS "lammps;mpi")
+  gtest_discover_tests(dsph_lammps_lmp_tests TEST_PREFIX "lammps.lmp." NO_PRETTY_VALUES PROPERTIES LABELS "lammps;mpi")
 
   add_test(NAME lammps.rpath_loads_our_liblammps
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_rpath.sh ${DSPH_LAMMPS_PREFIX}

@@ -131,9 +131,9 @@ struct Refusal {
   std::string error;
 };
 
-class ApproxAdaptiveCliRefuses : public ::testing::TestWithParam<Refusal> {};
+class AdaptiveCliRefuses : public ::testing::TestWithParam<Refusal> {};
 
-TEST_P(ApproxAdaptiveCliRefuses, WithOneLineAndStatusTwo)
+TEST_P(AdaptiveCliRefuses, OneLineAndStatusTwo)
 {
   const fs::path dir = dsph_test::fresh_work_dir("approx-adaptive");
   write_particles(dir / "in.csv", make_particles(1.0));
@@ -152,7 +152,7 @@ Refusal bad_threshold(const char* name, const char* value)
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    ApproxAdaptiveCli, ApproxAdaptiveCliRefuses,
+    Errors, AdaptiveCliRefuses,
     ::testing::Values(bad_threshold("Zero", "0"), bad_threshold("Negative", "-1"), bad_threshold("Infinite", "inf"),
                       bad_threshold("NaN", "nan"), bad_threshold("Word", "high"), bad_threshold("Trailing", "1x"),
                       Refusal{"ThresholdWithDsph",

@@ -316,7 +316,7 @@ std::string substitute(std::string text, const fs::path& dir)
 
 class ApproxCliFails : public ::testing::TestWithParam<Failure> {};
 
-TEST_P(ApproxCliFails, WithOneLineStatusTwoAndNoOutput)
+TEST_P(ApproxCliFails, OneLineStatusTwoNoOutput)
 {
   const Failure& failure = GetParam();
   const fs::path dir = fresh_work_dir();
@@ -378,7 +378,7 @@ Failure bad_file(const char* name, const std::string& text, const std::string& w
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    ApproxCli, ApproxCliFails,
+    Errors, ApproxCliFails,
     ::testing::Values(
         Failure{"NoArguments", {}, "dsph approx: missing option --particles (see --help)"},
         Failure{"UnknownOption", with(kAll, {"--bogus", "1"}), "dsph approx: unknown option '--bogus' (see --help)"},

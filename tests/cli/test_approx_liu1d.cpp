@@ -123,9 +123,9 @@ struct Refusal {
   std::string error;  // @IN@ stands for the input path
 };
 
-class ApproxLiu1dCliRefuses : public ::testing::TestWithParam<Refusal> {};
+class Liu1dCliRefuses : public ::testing::TestWithParam<Refusal> {};
 
-TEST_P(ApproxLiu1dCliRefuses, WithOneLineAndStatusTwo)
+TEST_P(Liu1dCliRefuses, OneLineAndStatusTwo)
 {
   const fs::path dir = dsph_test::fresh_work_dir("approx-liu1d");
   const std::string in = (dir / "in.csv").string();
@@ -141,7 +141,7 @@ TEST_P(ApproxLiu1dCliRefuses, WithOneLineAndStatusTwo)
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    ApproxLiu1dCli, ApproxLiu1dCliRefuses,
+    Errors, Liu1dCliRefuses,
     ::testing::Values(Refusal{"NotOneDimensional",
                               table1_csv(1.0, 0.0, true),
                               {"--dim", "2", "--method", "liu1d"},

@@ -48,7 +48,7 @@ TEST(ParticlesCsv, ReadsColumnsInAnyOrderAndKeepsRowOrder)
   EXPECT_EQ(particles.f, (std::vector<double>{1.5, -7e-3, 0}));
 }
 
-TEST(ParticlesCsv, AcceptsCrlfSurroundingWhitespaceByteOrderMarkAndTrailingBlankLines)
+TEST(ParticlesCsv, AcceptsCrlfWhitespaceBomAndTrailingBlankLines)
 {
   const fs::path path = fresh_work_dir() / "in.csv";
   write_text(path,
@@ -237,7 +237,7 @@ std::string rows(const std::vector<std::string>& lines)
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    ParticlesCsv, ParticlesCsvRefuses,
+    Errors, ParticlesCsvRefuses,
     ::testing::Values(
         BadInput{"EmptyFile", "", 0, "empty file"}, BadInput{"OnlyBlankLines", "\n  \r\n\n", 0, "empty file"},
         BadInput{"BlankHeaderLine", "\nid,x,y,z,volume,material,f\n1,0,0,0,1,1,0\n", 1, "blank header line"},

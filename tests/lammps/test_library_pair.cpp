@@ -163,7 +163,7 @@ TEST(PairDsphStrainRate, InterfaceVelocityKeepsTheBondedKinkExact)
 // sees nothing (each side is rigid), the interface velocity sees the compression, shared
 // as in an acoustic Riemann problem: the side of lower impedance Z = rho c takes more of it,
 // tr L_light / tr L_heavy = Z_heavy / Z_light on the mirror-symmetric lattice.
-TEST(PairDsphStrainRate, InterfaceVelocitySeesMaterialsMovingIntoEachOther)
+TEST(PairDsphStrainRate, InterfaceVelocitySeesMaterialsApproach)
 {
   const char* field = "variable vx atom 0.0\nvariable vy atom 0.1-(type==2)*0.2\n";
   auto divergences = [&](const std::string& options, double& heavy, double& light, double& ratio_expected) {
@@ -193,7 +193,7 @@ TEST(PairDsphStrainRate, InterfaceVelocitySeesMaterialsMovingIntoEachOther)
               light, light / heavy, ratio);
 }
 
-TEST(PairDsphStrainRate, IsphAndCspmAreWrongByMoreThanFivePercentAtInterfaceParticles)
+TEST(PairDsphStrainRate, IsphAndCspmOverFivePercentOffAtInterface)
 {
   for (const char* method : {"isph", "cspm"}) {
     const StrainRateErrors e = strain_rate_errors(method);
@@ -223,7 +223,7 @@ double interface_density_error(const std::vector<AtomRecord>& atoms)
 // gets exactly the density of its own fluid's bulk (m n with the lattice's number density
 // n), and the heavy/light ratio stays the mass ratio.  (Without the calibration, which would
 // keep the input densities; the summation of the run's set-up, run 0, is measured.)
-TEST(PairDsphDensity, SummationWithDsphIsExactAtTheInterfaceOfFluidsAtRest)
+TEST(PairDsphDensity, DsphSummationExactAtInterfaceOfFluidsAtRest)
 {
   LammpsSession lmp;
   ASSERT_EQ(
@@ -319,7 +319,7 @@ double calibrated_rest_deviation(const std::string& method, const std::string& o
   return at_rest;
 }
 
-TEST(PairDsphDensity, CalibratedSummationKeepsTheInputDensityAndFollowsCompression)
+TEST(PairDsphDensity, CalibratedSumKeepsInputAndFollowsCompression)
 {
   for (const char* method : {"isph", "cspm", "dsph"}) {
     double squeezed = 0.0;
@@ -350,7 +350,7 @@ TEST(PairDsphThermo, AtRestNoStrainRateAndTheAcousticTimeStep)
   EXPECT_EQ(fix_global(lmp, 1), 0.0);
 }
 
-TEST(PairDsphDensity, StockRhosumAndIsphMassSummationAreSmearedTheNumberFormIsNot)
+TEST(PairDsphDensity, StockAndMassSumsSmearTheNumberFormDoesNot)
 {
   // One LAMMPS instance at a time: LAMMPS keeps one plugin list per process.
   {
@@ -458,7 +458,7 @@ std::array<double, 3> momentum(const std::vector<AtomRecord>& atoms, double* sca
   return p;
 }
 
-TEST(PairDsphImpact, LinearMomentumIsConservedToRoundOffOver100Steps)
+TEST(PairDsphImpact, MomentumConservedToRoundOffOver100Steps)
 {
   LammpsSession lmp;
   ASSERT_EQ(lmp.command(dsph_test::impact_script(materials_file(),
@@ -557,7 +557,7 @@ TEST(PairDsphRestart, RestartContinuesExactlyWithoutAtomSorting)
 // ---------------------------------------------------------------------------------------
 // (f) One material: DSPH acts only at interfaces, so dsph == cspm.
 
-TEST(PairDsphSingleMaterial, DsphAdaptiveAndCspmGiveIdenticalResults)
+TEST(PairDsphSingleMaterial, DsphAdaptiveAndCspmAreIdentical)
 {
   const std::string materials = materials_file();
   std::vector<AtomRecord> results[3];
@@ -690,7 +690,7 @@ TEST(PairDsphErrors, FixWithoutPairAndPairWithoutFix)
                {"use only fix dsph"});
 }
 
-TEST(PairDsphErrors, DensityBecomingNonPositiveStopsNamingAtomAndStep)
+TEST(PairDsphErrors, NonPositiveDensityStopsNamingAtomAndStep)
 {
   // A strong expansion (tr L = 20) with a time step of 0.1: rho (1 - 2) < 0 after one step.
   LammpsSession lmp2;
@@ -731,7 +731,7 @@ double worst_force_at_pressure_equilibrium(const std::string& form)
   return worst;
 }
 
-TEST(PairDsphStressForm, ProductFormKeepsPressureEquilibriumAcrossADensityJump)
+TEST(PairDsphStressForm, ProductFormKeepsPressureEquilibriumAtJump)
 {
   const double product = worst_force_at_pressure_equilibrium("product");
   const double squared = worst_force_at_pressure_equilibrium("squared");
@@ -843,7 +843,7 @@ TEST(PairDsphGhosts, PeriodicImagesGetTheStateOfTheirOwnersAtSetup)
 }
 
 // The virial tallied per pair equals sum_i x_i . f_i (free boundaries, pair forces only).
-TEST(PairDsphVirial, PressureTensorEqualsTheSumOfPositionTimesForce)
+TEST(PairDsphVirial, PressureTensorIsSumOfPositionTimesForce)
 {
   LammpsSession lmp;
   ASSERT_EQ(lmp.command(dsph_test::impact_script(materials_file(), "interface dsph viscosity 1.0 1.0") +

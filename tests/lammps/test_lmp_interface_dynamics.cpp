@@ -59,7 +59,7 @@ dsph_test::RunResult run_reduced_a(int ranks, const std::string& name, const std
 // both density modes, and the internal energy of single atoms stays above the bounds
 // below.  (Thinner plates, which the rod punches through, eject aluminium ahead of it
 // whose energy goes to -2e-3 of the total with dsph: contact at speed, not yet right.)
-TEST(LmpInterfaceDynamics, ReducedImpactPastTheBondedInterfaceConservesEnergy)
+TEST(LmpInterfaceDynamics, ReducedImpactPastBondedInterfaceKeepsEnergy)
 {
   for (const std::string density : {"continuity", "summation"})
     for (const std::string mode : {"isph", "cspm", "dsph", "adaptive"}) {
@@ -229,7 +229,7 @@ void expect_pulse_as_acoustics_says(const std::string& mode, const std::string& 
 
 }  // namespace
 
-TEST(LmpInterfaceDynamics, PulseThroughADensityJumpTransmitsAndReflectsAsAcousticsSays)
+TEST(LmpInterfaceDynamics, PulseThroughDensityJumpMatchesAcoustics)
 {
   for (const char* mode : {"dsph", "adaptive"})
     expect_pulse_as_acoustics_says(mode, "continuity", "stress_form product");
@@ -238,7 +238,7 @@ TEST(LmpInterfaceDynamics, PulseThroughADensityJumpTransmitsAndReflectsAsAcousti
 // Density summation with the defaults, every interface mode: the number-density sum of isph
 // and cspm (the stock mass sum turns this interface into a source of kinetic energy: 0.009
 // to 400), calibrated as dsph's and adaptive's own-material sums are.
-TEST(LmpInterfaceDynamics, SummationPulseThroughADensityJumpInEveryMode)
+TEST(LmpInterfaceDynamics, SummationPulseThroughDensityJumpInEveryMode)
 {
   for (const char* mode : {"isph", "cspm", "dsph", "adaptive"}) expect_pulse_as_acoustics_says(mode, "summation", "");
 }
@@ -248,7 +248,7 @@ TEST(LmpInterfaceDynamics, SummationPulseThroughADensityJumpInEveryMode)
 // with the defaults.  Where there is no jump DSPH's own-material gradients reflect a little
 // of the pulse (cspm does not); at 10:1 DSPH transmits as acoustics says and cspm falls
 // short.  adaptive follows the better of the two: T and R within 0.05 of its.
-TEST(LmpInterfaceDynamics, AdaptiveFollowsTheBetterOfCspmAndDsphFromNoJumpToTenfold)
+TEST(LmpInterfaceDynamics, AdaptiveFollowsBetterFromNoJumpToTenfold)
 {
   for (const HeavyFluid heavy : {HeavyFluid{"heavy_x1", 1.0}, HeavyFluid{"heavy_x10", 10.0}}) {
     const double t_theory = 2.0 * heavy.ratio / (1.0 + heavy.ratio);
@@ -342,7 +342,7 @@ std::vector<ContactRow> run_disc(const std::string& contact)
 
 }  // namespace
 
-TEST(LmpInterfaceDynamics, DiscReboundsFromThePlateWithContactAndSticksBonded)
+TEST(LmpInterfaceDynamics, DiscReboundsWithContactAndSticksBonded)
 {
   const auto rows = run_disc("yes");
   ASSERT_GT(rows.size(), 20u);
@@ -447,7 +447,7 @@ TEST(LmpInterfaceDynamics, StrikerPartsFromTheBarAsElasticWavesSay)
 // examples/wave-interface/in.wave-metal splits its run at t_kink, and the ghosts (periodic
 // images across the strip) must see the energy the set-up forces use.  t_kink = 0 (a run 0
 // first, then the whole run) against a split half-way: the same final state.
-TEST(LmpInterfaceDynamics, TwoRunsEqualOneWithAnEnergyDependentPressure)
+TEST(LmpInterfaceDynamics, TwoRunsEqualOneWithEnergyDependentPressure)
 {
   std::vector<std::vector<double>> finals[2];
   const char* kinks[2] = {"0", "1.0e-6"};

@@ -80,7 +80,7 @@ TEST(LmpPair, Impact3dWithSummationOneAndTwoRanksAgreeAfter50Steps)
 // ghosts, no reverse communication): newton off on 2 ranks gives what newton on (the
 // default) gives on 1.  With interface adaptive the interface atoms also take the full
 // list, ghosts included.
-TEST(LmpPair, Impact2dAdaptiveSummationNewtonOffOnTwoRanksAgreesWithOneRank)
+TEST(LmpPair, Impact2dAdaptiveSummationNewtonOffTwoRanksEqualOne)
 {
   expect_one_and_two_ranks_agree(2, "interface adaptive density summation viscosity 1.0 1.0", "newton off\n");
 }

@@ -53,7 +53,7 @@ void expect_adaptive_follows(const std::map<std::string, Outcome>& r, const Outc
 
 }  // namespace
 
-TEST(LmpPenetrationCriterion, AdaptiveFollowsTheBetterWithNoJumpAndATenfoldJump)
+TEST(LmpPenetrationCriterion, AdaptiveFollowsBetterAtNoJumpAndTenfold)
 {
   // No jump: the reference is the same run with one material.
   std::map<std::string, Outcome> x1;

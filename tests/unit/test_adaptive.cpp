@@ -174,6 +174,15 @@ std::string describe(const Case& c)
          (c.jittered ? "jittered " : "regular ") + kinds[static_cast<int>(c.kind)] + " n=" + std::to_string(c.n);
 }
 
+// The test's name, short enough for a ctest line: describe() without n (one n per dimension)
+// and with the fields abbreviated, e.g. 3d_curved_jittered_pw_quad.
+std::string test_name(const Case& c)
+{
+  const char* kinds[] = {"lin", "quad", "pw_lin", "pw_quad"};
+  return std::to_string(c.dim) + "d_" + (c.shape == Shape::planar ? "planar_" : "curved_") +
+         (c.jittered ? "jittered_" : "regular_") + kinds[static_cast<int>(c.kind)];
+}
+
 void PrintTo(const Case& c, std::ostream* out)
 {
   *out << describe(c);
@@ -183,7 +192,8 @@ void PrintTo(const Case& c, std::ostream* out)
 
 class AdaptiveBound : public ::testing::TestWithParam<Case> {};
 
-TEST_P(AdaptiveBound, WithinTenPercentOfTheBetterOfCspmAndDsphAtEveryJump)
+// Best: the better of CSPM and DSPH, min(E_cspm, E_dsph), at every jump of the sweep.
+TEST_P(AdaptiveBound, WithinTenPercentOfBest)
 {
   const Case c = GetParam();
   double worst_f = 0.0, worst_grad = 0.0;
@@ -215,18 +225,13 @@ INSTANTIATE_TEST_SUITE_P(Sweep, AdaptiveBound,
                                            Case{3, Shape::planar, true, Kind::pw_quadratic, 12},
                                            Case{3, Shape::curved, false, Kind::quadratic, 12},
                                            Case{3, Shape::curved, true, Kind::pw_quadratic, 12}),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           std::string name = describe(info.param);
-                           for (char& ch : name)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return name;
-                         });
+                         [](const ::testing::TestParamInfo<Case>& info) { return test_name(info.param); });
 
 // The paper's observation, with its reason: once the jump has faded (J = 0) DSPH, which
 // keeps only the same-material half of the stencil, is worse than CSPM and ISPH over the
 // full stencil; with a jump of 1 it is far better.  1D Table 1 set-up and 2D planar, g
 // quadratic (for a linear g both gradients are exact at J = 0).
-TEST(AdaptiveSensitivity, DsphIsWorseThanCspmWhenTheJumpHasFadedAndBetterAtUnitJump)
+TEST(AdaptiveSensitivity, DsphWorseThanCspmWithNoJumpBetterAtUnitJump)
 {
   for (const Case& c :
        {Case{1, Shape::planar, false, Kind::quadratic, 20}, Case{2, Shape::planar, false, Kind::quadratic, 40},

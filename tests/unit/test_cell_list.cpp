@@ -123,7 +123,11 @@ TEST_P(CellListRandom, WidelySpreadSetMatchesBruteForce)
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, CellListRandom,
-                         ::testing::Combine(::testing::Values(1, 2, 3), ::testing::Values(1u, 7u, 2024u)));
+                         ::testing::Combine(::testing::Values(1, 2, 3), ::testing::Values(1u, 7u, 2024u)),
+                         [](const ::testing::TestParamInfo<std::tuple<int, unsigned>>& info) {
+                           return std::to_string(std::get<0>(info.param)) + "d_seed_" +
+                                  std::to_string(std::get<1>(info.param));
+                         });
 
 // On a lattice whose spacing equals the cutoff (all exact in binary), lattice neighbours
 // lie exactly at the cutoff and must be excluded; diagonal ones are farther still.

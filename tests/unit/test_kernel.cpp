@@ -7,6 +7,7 @@
 #include <limits>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 
 #include "dsph_kernel.h"
 
@@ -72,7 +73,7 @@ void PrintTo(const NormalisationCase& c, std::ostream* os)
 
 class KernelNormalisation : public ::testing::TestWithParam<NormalisationCase> {};
 
-TEST_P(KernelNormalisation, LatticeSumIsOneAndGradientSumIsZero)
+TEST_P(KernelNormalisation, SumIsOneAndGradientSumIsZero)
 {
   const NormalisationCase c = GetParam();
   const double dx = 0.01;
@@ -103,7 +104,12 @@ INSTANTIATE_TEST_SUITE_P(Lattices, KernelNormalisation,
                                            NormalisationCase{2, 24.0, {0.5, 0.23, 0}, 1e-8, 1e-6},
                                            NormalisationCase{3, 4.0, {0.31, 0.17, 0.43}, 1e-6, 1e-4},
                                            NormalisationCase{3, 10.0, {0.31, 0.17, 0.43}, 1e-8, 1e-6},
-                                           NormalisationCase{3, 12.0, {0.5, 0.11, 0.27}, 1e-8, 1e-6}));
+                                           NormalisationCase{3, 12.0, {0.5, 0.11, 0.27}, 1e-8, 1e-6}),
+                         // Named by dimension and h, e.g. 3d_h_10dx (each pair occurs once).
+                         [](const ::testing::TestParamInfo<NormalisationCase>& info) {
+                           return std::to_string(info.param.dim) + "d_h_" +
+                                  std::to_string(static_cast<int>(info.param.h_over_dx)) + "dx";
+                         });
 
 // A coarse lattice must *not* pass at 1e-6: evidence that the lattice test can fail.
 TEST(Kernel, CoarseLatticeSumDiffersFromOne)

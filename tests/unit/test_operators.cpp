@@ -49,7 +49,7 @@ Approximation dsph_at(const CubicSplineKernel& kernel, const ParticleSet& set, i
 
 class CspmConsistency : public ::testing::TestWithParam<int> {};
 
-TEST_P(CspmConsistency, ConstantFunctionAndLinearGradientAreExactOnJitteredParticles)
+TEST_P(CspmConsistency, ConstantAndLinearGradientExactOnJitter)
 {
   const int dim = GetParam();
   const int n = dim == 1 ? 30 : dim == 2 ? 12 : 7;
@@ -84,7 +84,7 @@ TEST_P(CspmConsistency, ConstantFunctionAndLinearGradientAreExactOnJitteredParti
   EXPECT_GT(isph_constant_misses, 0);
 }
 
-TEST_P(CspmConsistency, SingleMaterialDsphEqualsCspmForEveryKeyPoint)
+TEST_P(CspmConsistency, OneMaterialDsphIsCspmForEveryKeyPoint)
 {
   const int dim = GetParam();
   const int n = dim == 1 ? 25 : dim == 2 ? 10 : 6;
@@ -107,7 +107,8 @@ TEST_P(CspmConsistency, SingleMaterialDsphEqualsCspmForEveryKeyPoint)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Dimensions, CspmConsistency, ::testing::Values(1, 2, 3));
+INSTANTIATE_TEST_SUITE_P(Dimensions, CspmConsistency, ::testing::Values(1, 2, 3),
+                         [](const ::testing::TestParamInfo<int>& info) { return std::to_string(info.param) + "d"; });
 
 // ---------------------------------------------------------------------------------------
 // Two materials with a jump.
@@ -172,7 +173,7 @@ class TwoMaterials : public ::testing::TestWithParam<InterfaceCase> {
   std::function<int(const Position&)> material_of;
 };
 
-TEST_P(TwoMaterials, InterfaceFlagMarksExactlyParticlesWithForeignNeighbourInSupport)
+TEST_P(TwoMaterials, InterfaceFlagIsForeignNeighbourInSupport)
 {
   const ParticleSet set = linear_set();
   int interface_count = 0;
@@ -187,7 +188,7 @@ TEST_P(TwoMaterials, InterfaceFlagMarksExactlyParticlesWithForeignNeighbourInSup
   EXPECT_LT(interface_count, set.size() / 2);
 }
 
-TEST_P(TwoMaterials, DsphIsExactAtInterfaceWhereIsphAndCspmFail)
+TEST_P(TwoMaterials, DsphExactAtInterfaceWhereIsphAndCspmFail)
 {
   const ParticleSet constant_field = constant_set();
   const ParticleSet linear_field = linear_set();
@@ -236,7 +237,7 @@ TEST_P(TwoMaterials, DsphIsExactAtInterfaceWhereIsphAndCspmFail)
   EXPECT_GT(cspm_linear_grad_misses, interface_count / 2);
 }
 
-TEST_P(TwoMaterials, NonInterfaceParticlesGetCspmFromEveryDsphVariant)
+TEST_P(TwoMaterials, NonInterfaceGetCspmFromEveryDsphVariant)
 {
   const ParticleSet set = linear_set();
   int checked = 0;
@@ -276,7 +277,7 @@ TEST_P(TwoMaterials, EveryMethodMatchesTheIndependentReference)
     }
 }
 
-TEST_P(TwoMaterials, ApproximateAllEqualsPerParticleApproximateAndCountsFlags)
+TEST_P(TwoMaterials, ApproximateAllEqualsPerParticleAndCounts)
 {
   ParticleSet set = linear_set();
   // Degenerate extras: two isolated particles (one per material) and a lone material-1
@@ -322,7 +323,7 @@ TEST_P(TwoMaterials, ApproximateAllEqualsPerParticleApproximateAndCountsFlags)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Interfaces, TwoMaterials,
+INSTANTIATE_TEST_SUITE_P(Shapes, TwoMaterials,
                          ::testing::Values(InterfaceCase{"plane2d", 2, 20, false},
                                            InterfaceCase{"circle2d", 2, 24, true},
                                            InterfaceCase{"plane3d", 3, 14, false},

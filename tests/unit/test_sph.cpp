@@ -113,7 +113,7 @@ TEST(VelocityGradient, DsphIsExactForAPiecewiseLinearVelocityAndCspmIsNot)
   }
 }
 
-TEST(MonaghanViscosity, ZeroForSeparatingPairsAndTheFormulaForApproachingOnes)
+TEST(MonaghanViscosity, ZeroWhenSeparatingFormulaWhenApproaching)
 {
   EXPECT_EQ(dsph::monaghan_viscosity(1.0, 2.0, 0.5, 0.3, 0.04, 10.0, 1000.0), 0.0);
   EXPECT_EQ(dsph::monaghan_viscosity(1.0, 2.0, 0.5, 0.0, 0.04, 10.0, 1000.0), 0.0);
@@ -124,7 +124,7 @@ TEST(MonaghanViscosity, ZeroForSeparatingPairsAndTheFormulaForApproachingOnes)
   EXPECT_GT(expected, 0.0);
 }
 
-TEST(ArtificialStress, ActsOnTensilePrincipalStressesOnlyAndRotatesWithTheStress)
+TEST(ArtificialStress, ActsOnTensilePrincipalStressesOnlyAndRotates)
 {
   // Principal stresses +2 (tension) and -3 (compression): R = diag(-0.3 * 2, 0).
   Eigen::Matrix3d sigma = Eigen::Matrix3d::Zero();

@@ -37,12 +37,13 @@ def errors(d, method, mask):
 
 def main(dump, outdir):
     d = read_dump(dump)
-    # Particles next to the box edge have truncated supports: keep them out of "all".
+    # Particles next to the box edge have truncated supports: the second row of each method
+    # takes every particle away from the box edge, the interface ones included.
     inner = (d["x"] > 3) & (d["x"] < 36) & (d["y"] > 3) & (d["y"] < 36)
     interface = (d["interface"] > 0) & inner
     rows = []
     for method in METHODS:
-        for label, mask in (("interface", interface), ("interior", inner)):
+        for label, mask in (("interface", interface), ("away from box edge (interface incl.)", inner)):
             l2f, linff, l2g, linfg = errors(d, method, mask)
             rows.append([method, label, int(mask.sum()), l2f, linff, l2g, linfg])
     header = ["method", "particles", "count", "f_L2_rel", "f_Linf_rel", "grad_L2_rel", "grad_Linf_rel"]

@@ -9,7 +9,7 @@ Usage: analyse.py OUTDIR EXACT RUN [RUN ...]
 
 The last frame of each dump (step 400, t = 20) is compared particle by particle with the exact
 solution (exact_solution.dat, columns x rho v p), interpolated linearly at the particle's x.
-Regions: the contact [5, 18] and the shock [25, 38], both ends included.  Target (issue 3):
+Regions: the contact [5, 18] and the shock [25, 38], both ends included.  Target:
 contact mean error at most half the stock one, shock mean error not above the stock one.
 Also written: shock-tube-contact-columns.md, the mean density of the two particle columns on
 each side of the contact (last dense-gas, first light-gas columns) against the exact value.
@@ -113,37 +113,38 @@ def main(outdir, exact_path, runs):
     with open(f"{outdir}/shock-tube-contact-columns.md", "w") as handle:
         handle.write("\n".join(cols) + "\n")
 
-    # One row of panels per run: the whole wave pattern and a zoom on the contact.
-    n = len(results)
-    fig, axes = plt.subplots(n, 2, figsize=(12, 1.9 * n + 0.8), sharex="col", squeeze=False,
-                             gridspec_kw={"width_ratios": [2, 1]})
+    # One panel: the stock input as shipped against the best dsph row and the best cspm row, by
+    # the target's measure max(contact_vs_stock / 0.5, shock_vs_stock) (at most 1: the target
+    # is met).  The other rows are in the table.
+    def score(e):
+        return max(e["contact"][1] / stock["contact"][1] / 0.5, e["shock"][1] / stock["shock"][1])
+
+    shown = [results[0]]
+    for mode in ("dsph", "cspm"):
+        rows_of_mode = [r for r in results if r[0].split()[0] == mode]
+        if rows_of_mode:
+            shown.append(min(rows_of_mode, key=lambda r: score(r[4])))
+    fig, ax = plt.subplots(figsize=(10, 5.2))
     x_contact = 11.71  # exact contact position at t = 20 (velocity 0.5856 from x = 0)
-    for k, (label, step, x, rho, e) in enumerate(results):
-        for c, (xlo, xhi) in enumerate(((-40.0, 50.0), (0.0, 25.0))):
-            ax = axes[k, c]
-            for name, (lo, hi) in REGIONS.items():
-                ax.axvspan(lo, hi, color="C2" if name == "contact" else "C4", alpha=0.08, lw=0)
-            ax.axvline(x_contact, color="0.5", ls="--", lw=0.8)
-            ax.plot(exact[:, 0], exact[:, 1], "k-", lw=1, label="exact")
-            if k > 0:
-                ref = by_label[matched_of.get(label, results[0][0])]
-                ax.plot(ref[2], ref[3], ".", ms=2, color="0.65", label=ref[0])
-            ax.plot(x, rho, ".", ms=3, color="C0" if k == 0 else "C3", label=label)
-            ax.set_xlim(xlo, xhi)
-            ax.set_ylim(0.15, 1.1)
-            ax.set_ylabel(r"$\rho$ [lj]")
-            if c == 0:
-                ax.legend(fontsize=7, loc="upper right", ncol=3)
-                ax.text(-39, 0.2, f"contact {e['contact'][1]:.4f}, shock {e['shock'][1]:.4f} (mean |err|)",
-                        fontsize=7)
-    axes[-1, 0].set_xlabel("x [lj]  (shaded: contact [5,18] and shock [25,38] regions; "
-                           "dashed: exact contact)")
-    axes[-1, 1].set_xlabel("x [lj] (zoom on the contact)")
-    # The title sits in the top 0.35 inch that tight_layout leaves free, whatever the figure height.
-    fig.suptitle("shock tube: density at t = 20 (step 400)", fontsize=10, y=1 - 0.12 / fig.get_figheight(),
-                 va="top")
-    fig.tight_layout(rect=(0, 0, 1, 1 - 0.35 / fig.get_figheight()))
-    fig.savefig(f"{outdir}/shock-tube-density.png", dpi=90)
+    for name, (lo, hi) in REGIONS.items():
+        ax.axvspan(lo, hi, color="C2" if name == "contact" else "C4", alpha=0.1, lw=0)
+        ax.text(0.5 * (lo + hi), 1.07, f"{name} region", ha="center", va="top", fontsize=9)
+    ax.axvline(x_contact, color="0.5", ls="--", lw=0.8)
+    ax.plot(exact[:, 0], exact[:, 1], "k-", lw=1.2, label="exact")
+    styles = (("o", 4, "0.55", 2), ("o", 3, "C3", 4), ("^", 3, "C0", 3))
+    for (label, step, x, rho, e), (marker, ms, colour, z) in zip(shown, styles):
+        name = "stock (sph/rhosum + sph/idealgas)" if label == results[0][0] else f"pair dsph: {label}"
+        ax.plot(x, rho, marker, ls="none", ms=ms, color=colour, zorder=z,
+                label=f"{name}: mean |err| contact {e['contact'][1]:.4f}, shock {e['shock'][1]:.4f}")
+    ax.set_xlim(-30.0, 45.0)
+    ax.set_ylim(0.15, 1.1)
+    ax.set_xlabel("x [lj]  (dashed: exact contact position)")
+    ax.set_ylabel(r"density $\rho$ [lj]")
+    ax.set_title("shock tube, density at t = 20: the stock input against the best dsph and cspm "
+                 "rows", fontsize=10)
+    ax.legend(fontsize=8, loc="lower left")
+    fig.tight_layout()
+    fig.savefig(f"{outdir}/shock-tube-density.png", dpi=100)
     plt.close(fig)
 
 

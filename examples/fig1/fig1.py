@@ -3,7 +3,7 @@
 
 Every approximation comes from the standalone tool (dsph-approx); this script only builds
 the particle sets and the exact fields, runs the tool, and turns its output into tables
-and figures.  README.md explains every choice.
+and figures.  details.md explains every choice.
 
 Part 1, Fig. 1: discontinuous fields (piecewise linear, piecewise quadratic, each with a
 jump) across a planar and a curved (circle / sphere) interface, on regular and on
@@ -322,7 +322,7 @@ def foreign_ranking(pos, material, dim, rows):
 
 def key_point_flags(pos, material, dim, moved, rows):
     """Per particle of `rows` (arrays of len(pos), False/0 elsewhere), what makes x_k1 (and
-    x_k2) hard to find; README.md defines each flag."""
+    x_k2) hard to find; details.md defines each flag."""
     n = len(pos)
     dist_all, dist, index = foreign_ranking(pos, material, dim, rows)
     _, _, index_moved = foreign_ranking(moved, material, dim, rows)

@@ -2,7 +2,7 @@
 """Table 1 of the seed paper (1D, three choices of the key point x_k), reproduced with the
 project's own operators by driving build/dsph-approx.
 
-Set-up (README.md explains each choice):
+Set-up (details.md explains each choice):
   particles  ids 1..20 at x_i = i*dx, dx = 1, volume V_j = dx, material 1 for ids 1..10,
              material 2 for ids 11..20 (interface between particles 10 and 11)
   kernel     cubic spline, h = 1.5 dx (support 3 dx)

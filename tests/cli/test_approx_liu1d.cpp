@@ -23,7 +23,7 @@ using dsph::KeyPoint;
 using dsph_test::run_approx_tool;
 
 // ids 1..20 at x_i = i dx, V = dx, material 1 for 1..10, f = x^2 there and C - x^2 beyond,
-// dfdx the exact derivative (examples/table1/README.md).
+// dfdx the exact derivative (examples/table1/details.md).
 std::string table1_csv(double dx, double c, bool with_dfdx)
 {
   std::string text = with_dfdx ? "id,x,y,z,volume,material,f,dfdx\n" : "id,x,y,z,volume,material,f\n";

@@ -2,7 +2,7 @@
 // a tungsten rod at 1000 m/s through 4 mm of steel bonded on 8 mm of aluminium, 2D, every
 // interface mode with density summation and adaptive with continuity, to 40 us.  It asserts what would break: the run
 // reaches the end at the stable step past the perforation, keeps the energy, the rod comes out of the rear face, and
-// its residual velocity is this reduced run's (examples/penetration/README.md).
+// its residual velocity is this reduced run's (examples/penetration/details.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +20,7 @@
 
 TEST(LmpPenetration, ReducedRodPerforatesTheBondedPlatesAndKeepsEnergy)
 {
-  // The reduced runs' residual velocities (README.md), in m/s, by interface and density.
+  // The reduced runs' residual velocities (examples/penetration/details.md), in m/s, by interface and density.
   struct Case {
     std::string mode, density;
     double residual;
@@ -56,7 +56,7 @@ TEST(LmpPenetration, ReducedRodPerforatesTheBondedPlatesAndKeepsEnergy)
 // The smaller 3D case (in.penetration-3d) reduced to a 1 mm spacing, to 15 us: every mode
 // reaches the end at the stable step with the energy kept and no atom's internal energy
 // below zero, the rod's tip passes the rear face, and the rod's velocity is this reduced
-// run's (examples/penetration/README.md).
+// run's (examples/penetration/details.md).
 TEST(LmpPenetration, Reduced3dRodThroughTheBondedPlatesInEveryMode)
 {
   const std::map<std::string, double> residual = {

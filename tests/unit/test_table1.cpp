@@ -1,4 +1,4 @@
-// Table 1 of the seed paper under the set-up of examples/table1/README.md: ids 1..20 at
+// Table 1 of the seed paper under the set-up of examples/table1/details.md: ids 1..20 at
 // x_i = i dx, V_j = dx, interface between 10 and 11, cubic spline with h = 1.5 dx,
 // f = x^2 on the evaluated side and C - x^2 on the other, error = 100 (approx - exact)/exact.
 // Locks the particle-8 row (contract and paper form), the equality pattern of

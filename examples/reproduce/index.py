@@ -73,7 +73,7 @@ def main():
 
     md = ["# Reproduction of the seed paper: every table and figure", "",
           "Written by `./dsph run reproduce` (examples/reproduce/run.sh); each example ran into its own "
-          "subfolder with `DSPH_OUT=<this folder>/<example> examples/<example>/run.sh`. "
+          "subfolder, as `./dsph run <example>` runs it into out/<example>/. "
           f"Project revision: {git_revision(args.root)}. The numbers are discussed in docs/results.md.", "",
           "| example | status | what |", "|---|---|---|"]
     md += [f"| {name} | {text} | {WHAT.get(name, '')} |" for name, text in status]

@@ -26,18 +26,26 @@ Eigen::Matrix3d artificial_stress(const Eigen::Matrix3d& sigma_over_rho2, double
   return R;
 }
 
-double own_material_volume(const CubicSplineKernel& kernel, const ParticleView& particles, int i, const int* candidates,
-                           int n_candidates)
+namespace {
+
+// W_ij of a neighbour j != i inside the kernel's support, 0 otherwise.
+double support_weight(const CubicSplineKernel& kernel, const double* x, int i, int j, double cutsq)
 {
-  const double cutsq = kernel.support() * kernel.support();
-  const double w0 = kernel.value(0.0);
-  double own_count = w0, own_volume = w0 * particles.volume[i], all_volume = own_volume;
-  for (int n = 0; n < n_candidates; ++n) {
-    const int j = candidates[n];
-    if (j == i) continue;
-    const double rsq = distance_squared(particles.x + 3 * i, particles.x + 3 * j, kernel.dim());
-    if (rsq >= cutsq) continue;
-    const double w = kernel.value(std::sqrt(rsq));
+  if (j == i) return 0.0;
+  const double rsq = distance_squared(x + 3 * i, x + 3 * j, kernel.dim());
+  return rsq < cutsq ? kernel.value(std::sqrt(rsq)) : 0.0;
+}
+
+// The fixed-point step over neighbours js with weights weight_of(n, j); a weight of 0 adds
+// exactly nothing, so skipping the pairs outside the support gives the same bits.
+template <class WeightOf>
+double own_volume_step(const ParticleView& particles, int i, const int* js, int n, double self_weight,
+                       WeightOf&& weight_of)
+{
+  double own_count = self_weight, own_volume = self_weight * particles.volume[i], all_volume = own_volume;
+  for (int k = 0; k < n; ++k) {
+    const int j = js[k];
+    const double w = weight_of(k, j);
     all_volume += w * particles.volume[j];
     if (particles.material[j] == particles.material[i]) {
       own_count += w;
@@ -45,6 +53,36 @@ double own_material_volume(const CubicSplineKernel& kernel, const ParticleView& 
     }
   }
   return own_volume / all_volume / own_count;
+}
+
+}  // namespace
+
+double own_material_volume(const CubicSplineKernel& kernel, const ParticleView& particles, int i, const int* candidates,
+                           int n_candidates)
+{
+  const double cutsq = kernel.support() * kernel.support();
+  return own_volume_step(particles, i, candidates, n_candidates, kernel.value(0.0),
+                         [&](int, int j) { return support_weight(kernel, particles.x, i, j, cutsq); });
+}
+
+int supported_weights(const CubicSplineKernel& kernel, const double* x, int i, const int* candidates, int n_candidates,
+                      int* neighbours, double* weights)
+{
+  const double cutsq = kernel.support() * kernel.support();
+  int count = 0;
+  for (int n = 0; n < n_candidates; ++n) {
+    const double w = support_weight(kernel, x, i, candidates[n], cutsq);
+    if (w == 0.0) continue;
+    neighbours[count] = candidates[n];
+    weights[count++] = w;
+  }
+  return count;
+}
+
+double own_material_volume(const ParticleView& particles, int i, const int* neighbours, const double* weights,
+                           int n_neighbours, double self_weight)
+{
+  return own_volume_step(particles, i, neighbours, n_neighbours, self_weight, [&](int k, int) { return weights[k]; });
 }
 
 double stable_time_step(double cfl, double smoothing_length, double signal_speed, double acceleration)

@@ -93,6 +93,15 @@ double stable_time_step(double cfl, double smoothing_length, double signal_speed
 double own_material_volume(const CubicSplineKernel& kernel, const ParticleView& particles, int i, const int* candidates,
                            int n_candidates);
 
+// The same step from weights found once (the fixed point repeats it while the positions
+// stay): supported_weights writes i's neighbours inside the support among the candidates
+// (j != i) and their W_ij, returning their count; own_material_volume then takes them with
+// self_weight = W(0), and gives the same bits as from the candidates.
+int supported_weights(const CubicSplineKernel& kernel, const double* x, int i, const int* candidates, int n_candidates,
+                      int* neighbours, double* weights);
+double own_material_volume(const ParticleView& particles, int i, const int* neighbours, const double* weights,
+                           int n_neighbours, double self_weight);
+
 // sqrt(D : D), the size of a strain-rate tensor (what fix dsph reports as its maximum).
 inline double strain_rate_norm(const Eigen::Matrix3d& D)
 {

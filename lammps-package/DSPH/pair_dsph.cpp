@@ -820,11 +820,27 @@ template <int D> void PairDSPH::compute_summation_volumes(const dsph::CubicSplin
 
   // Where the spacing jumps at an interface, 1 / sum W is biased by the other material's
   // particles; a few fixed-point steps from the own material alone remove that bias.
+  // The positions stay through the steps: each interface atom's kernel weights once.
   const dsph::ParticleView geometry{atom->x[0], volume, material, nullptr};
+  interface_weight_start.assign(1, 0);
+  for (const int i : interface_atoms) {
+    const int jnum = gather_candidates(i);
+    const std::size_t start = interface_weight_start.back();
+    interface_neighbours.resize(start + jnum);
+    interface_weights.resize(start + jnum);
+    const int count = dsph::supported_weights(kernel, atom->x[0], i, candidates.data(), jnum,
+                                              interface_neighbours.data() + start,
+                                              interface_weights.data() + start);
+    interface_weight_start.push_back(start + count);
+  }
+  const double self_weight = kernel.value(0.0);
   for (int step = 0; step < INTERFACE_VOLUME_STEPS; ++step) {
-    for (const int i : interface_atoms) {
-      const int jnum = gather_candidates(i);
-      summed_density[i] = dsph::own_material_volume(kernel, geometry, i, candidates.data(), jnum);
+    for (std::size_t k = 0; k < interface_atoms.size(); ++k) {
+      const std::size_t start = interface_weight_start[k];
+      const int count = static_cast<int>(interface_weight_start[k + 1] - start);
+      summed_density[interface_atoms[k]] = dsph::own_material_volume(
+          geometry, interface_atoms[k], interface_neighbours.data() + start,
+          interface_weights.data() + start, count, self_weight);
     }
     for (const int i : interface_atoms) volume[i] = summed_density[i];
     forward_volumes();
@@ -1578,6 +1594,9 @@ double PairDSPH::memory_usage()
       },
       pair_sums);
   bytes += static_cast<double>(pair_terms.capacity()) * sizeof(PairTerm);
+  bytes += static_cast<double>(interface_neighbours.capacity()) * sizeof(int) +
+           static_cast<double>(interface_weights.capacity()) * sizeof(double) +
+           static_cast<double>(interface_weight_start.capacity()) * sizeof(std::size_t);
   bytes += static_cast<double>(cooling_pairs.capacity()) * sizeof(cooling_pairs[0]);
   return bytes;
 }

@@ -164,6 +164,10 @@ class PairDSPH : public Pair {
   decltype(std::tuple_cat(OperatorSumsOfDimension<2>(), OperatorSumsOfDimension<3>())) pair_sums;
   std::vector<int> candidates;
   std::vector<int> interface_atoms;    // local, for the summation volumes
+  // Their neighbours in the support and kernel weights, atom k's from interface_weight_start[k].
+  std::vector<int> interface_neighbours;
+  std::vector<double> interface_weights;
+  std::vector<std::size_t> interface_weight_start;
 
   void grow_work_arrays();
   void destroy_work_arrays();

@@ -224,6 +224,27 @@ TEST(OwnMaterialVolume, ExactVolumesAreAFixedPointWhereTheSpacingJumps)
   EXPECT_GT(worst_all_materials, 0.2);  // the bias the fixed point removes
 }
 
+// The fixed point's repeated steps reuse each atom's kernel weights (supported_weights):
+// the same bits as the step from the candidates, with only the neighbours inside the support.
+TEST(OwnMaterialVolume, FromWeightsFoundOnceGivesTheSameBits)
+{
+  const CubicSplineKernel kernel(2, 1.3);
+  dsph::ParticleSet set;
+  for (int a = 0; a < 10; ++a)
+    for (int b = 0; b < 10; ++b) set.add(set.size() + 1, a + 0.1 * (b % 3), b, 0.0, 1.0, a < 5 ? 1 : 2, 0.0);
+  const std::vector<int> all = dsph_test::all_indices(set);
+  const dsph::ParticleView view = set.view();
+  std::vector<int> neighbours(set.size());
+  std::vector<double> weights(set.size());
+  for (int i = 0; i < set.size(); ++i) {
+    const int count =
+        dsph::supported_weights(kernel, view.x, i, all.data(), set.size(), neighbours.data(), weights.data());
+    EXPECT_LT(count, set.size() - 1);  // not every particle is inside the support
+    EXPECT_EQ(dsph::own_material_volume(view, i, neighbours.data(), weights.data(), count, kernel.value(0.0)),
+              dsph::own_material_volume(kernel, view, i, all.data(), set.size()));
+  }
+}
+
 }  // namespace
 
 namespace {

@@ -233,7 +233,11 @@ ParticleSet read_particles_csv(const std::string& path)
     throw InputError(path, 0, "cannot open file (it is a directory)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open file");
+  return read_particles_csv(in, path);
+}
 
+ParticleSet read_particles_csv(std::istream& in, const std::string& path)
+{
   LineReader reader(in);
   std::string line;
   if (!reader.next(line)) {

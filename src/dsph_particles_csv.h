@@ -1,6 +1,7 @@
 // CSV input and output of the standalone tool (`dsph approx`).
 #pragma once
 
+#include <istream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ class InputError : public std::runtime_error {
 // or repeated column, a row with the wrong number of fields, a non-numeric or non-finite
 // value, a non-integer id or material, a duplicate id, or no particles.
 ParticleSet read_particles_csv(const std::string& path);
+// The same from a stream already open; `path` only names the input in error messages.  The
+// path version opens the file and calls this one.
+ParticleSet read_particles_csv(std::istream& in, const std::string& path);
 
 // Writes id,interface,fallback,f,gx,gy,gz, one row per particle in the set's order, numbers
 // with 17 significant digits.  Writes to a temporary file beside `path` and renames it, so

@@ -48,6 +48,30 @@ TEST(ParticlesCsv, ReadsColumnsInAnyOrderAndKeepsRowOrder)
   EXPECT_EQ(particles.f, (std::vector<double>{1.5, -7e-3, 0}));
 }
 
+// The stream overload is the reader itself (the path version opens and calls it): the fuzz
+// target drives it from memory, so it must read what the file would give.
+TEST(ParticlesCsv, ReadsFromAStreamAsFromTheFile)
+{
+  const std::string text = std::string(kHeader) + "7,0.5,1,2,0.1,3,-1.25\n8,1,1,1,0.2,3,4\n";
+  const fs::path path = fresh_work_dir() / "in.csv";
+  write_text(path, text);
+  std::istringstream in(text);
+  const ParticleSet from_stream = read_particles_csv(in, "memory.csv");
+  const ParticleSet from_file = read_particles_csv(path.string());
+  EXPECT_EQ(from_stream.id, from_file.id);
+  EXPECT_EQ(from_stream.x, from_file.x);
+  EXPECT_EQ(from_stream.volume, from_file.volume);
+  EXPECT_EQ(from_stream.material, from_file.material);
+  EXPECT_EQ(from_stream.f, from_file.f);
+  std::istringstream bad(std::string(kHeader) + "7,0.5,1,2,0.1,3,x\n");
+  try {
+    read_particles_csv(bad, "memory.csv");
+    ADD_FAILURE() << "no exception";
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(), "memory.csv:2: non-numeric value 'x' in column 'f'");
+  }
+}
+
 TEST(ParticlesCsv, AcceptsCrlfSurroundingWhitespaceByteOrderMarkAndTrailingBlankLines)
 {
   const fs::path path = fresh_work_dir() / "in.csv";

@@ -11,6 +11,23 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# ./dsph test --sanitize: the core, the tool and the unit/command-line tests under
+# AddressSanitizer (leaks included) and UndefinedBehaviorSanitizer, plus the libFuzzer targets
+# of the file readers when the compiler is clang.  LAMMPS is not sanitized, so its plugin and
+# tests are left out of this configuration.
+option(DSPH_SANITIZE "ASan+UBSan build of the core, the tool and the unit/cli tests (with clang: fuzz targets)" OFF)
+if(DSPH_SANITIZE)
+  # -fno-sanitize-recover: a UBSan report ends the program, so the test that hit it fails
+  # instead of printing and passing.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(DSPH_FUZZ ON)
+  else()
+    message(STATUS "DSPH_SANITIZE with ${CMAKE_CXX_COMPILER_ID}: no fuzz targets (libFuzzer needs clang)")
+  endif()
+endif()
+
 # The LAMMPS-independent core: kernels, neighbour search, operators.
 add_library(dsph_core STATIC
   src/dsph_kernel.cpp
@@ -37,7 +54,9 @@ target_compile_options(dsph-approx PRIVATE -Wall -Wextra)
 set(DSPH_LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS 4 Feb 2025 source tree root (holds src/ and cmake/)")
 set(DSPH_LAMMPS_PREFIX "" CACHE PATH "install prefix of that LAMMPS (bin/lmp, lib/liblammps.so)")
 set(DSPH_CACHE_DIR "" CACHE PATH "where ./dsph caches LAMMPS builds (the in-tree test builds there)")
-if(DSPH_LAMMPS_SOURCE_DIR)
+if(DSPH_LAMMPS_SOURCE_DIR AND DSPH_SANITIZE)
+  message(STATUS "DSPH_SANITIZE: LAMMPS is not sanitized, so its plugin and tests are not built")
+elseif(DSPH_LAMMPS_SOURCE_DIR)
   find_package(LAMMPS CONFIG REQUIRED PATHS ${DSPH_LAMMPS_PREFIX} NO_DEFAULT_PATH)
   add_subdirectory(lammps-package)
 else()

@@ -82,9 +82,16 @@ if(TARGET dsphplugin AND DSPH_CACHE_DIR)
   set_tests_properties(intree.make_yes_dsph_build_and_run PROPERTIES LABELS intree TIMEOUT 3000)
 endif()
 
+if(DSPH_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 # examples/fig1 without its figures: asserts the Fig. 1 (2D/3D) and large-deformation numbers
 # that examples/fig1/README.md reports (fig1.py --check lists every check).
-add_test(NAME examples.fig1_cases
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/fig1/fig1.py --approx $<TARGET_FILE:dsph-approx>
-    --out ${DSPH_TEST_WORK_DIR}/examples/fig1 --quick --check)
-set_tests_properties(examples.fig1_cases PROPERTIES LABELS examples)
+# Not in the sanitize suite, which is the unit and command-line tests (and the fuzzers).
+if(NOT DSPH_SANITIZE)
+  add_test(NAME examples.fig1_cases
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/fig1/fig1.py --approx $<TARGET_FILE:dsph-approx>
+      --out ${DSPH_TEST_WORK_DIR}/examples/fig1 --quick --check)
+  set_tests_properties(examples.fig1_cases PROPERTIES LABELS examples)
+endif()

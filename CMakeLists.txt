@@ -18,12 +18,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 option(DSPH_SANITIZE "ASan+UBSan build of the core, the tool and the unit/cli tests (with clang: fuzz targets)" OFF)
 if(DSPH_SANITIZE)
   # -fno-sanitize-recover: a UBSan report ends the program, so the test that hit it fails
-  # instead of printing and passing.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # instead of printing and passing.  Line tables only: enough for file:line in the reports'
+  # stack traces, and a quarter less compile time than full -g.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-gline-tables-only)
     set(DSPH_FUZZ ON)
   else()
+    add_compile_options(-g1)
     message(STATUS "DSPH_SANITIZE with ${CMAKE_CXX_COMPILER_ID}: no fuzz targets (libFuzzer needs clang)")
   endif()
 endif()

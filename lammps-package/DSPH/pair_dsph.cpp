@@ -39,6 +39,14 @@ namespace {
 // Fixed-point steps of the own-material volume at interface atoms (density summation).
 constexpr int INTERFACE_VOLUME_STEPS = 3;
 
+// i's share of a pair's quantity split by the sizes of the two sides' parts a and b.
+double share_of(double a, double b)
+{
+  a = std::fabs(a);
+  b = std::fabs(b);
+  return a + b > 0.0 ? a / (a + b) : 0.5;
+}
+
 // Above this ratio of reference densities, stress_form squared and the stock (mass) summation
 // of isph and cspm get a warning (measured: the squared form holds the two-layer column at 2
 // and stops the pulse problem at 4 and the column at 10; the mass summation turns the pulse
@@ -1069,12 +1077,6 @@ template <int D> void PairDSPH::compute_in()
   const auto side_gradient = [&](int i, int j, const VecD &grad_w) -> VecD {
     return corrected_forces ? gradient_of(i, j, grad_w) : grad_w;
   };
-  // i's share of a pair's quantity split by the sizes of the two sides' parts a and b.
-  const auto share_of = [](double a, double b) {
-    a = std::fabs(a);
-    b = std::fabs(b);
-    return a + b > 0.0 ? a / (a + b) : 0.5;
-  };
   for (int i = 0; i < nlocal; ++i) {
     double *xsph_i = fix->state[i] + FixDSPH::XSPH;
     xsph_i[0] = xsph_i[1] = xsph_i[2] = 0.0;
@@ -1279,8 +1281,7 @@ void PairDSPH::share_interface_cooling(int nlocal, const double *esph, double *d
   comm_stage = CommStage::STATE;
   for (const auto &[p, total] : cooling_pairs) {
     const int i = pair_terms[p].i, j = pair_terms[p].j;
-    const double scale_i = cooling_scale[i], scale_j = cooling_scale[j];
-    const double share_i = scale_i + scale_j > 0.0 ? scale_i / (scale_i + scale_j) : 0.5;
+    const double share_i = share_of(cooling_scale[i], cooling_scale[j]);
     desph[i] += share_i * total;
     if (j < nlocal) desph[j] += (1.0 - share_i) * total;
   }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,10 +24,25 @@ std::vector<AtomRecord> dump_records(const std::string& path)
   return out;
 }
 
-// `two_ranks_settings` is added to the 2-rank input only (after the header).
-void expect_one_and_two_ranks_agree(int dim, const std::string& options, const std::string& two_ranks_settings = "")
+// ", 2 ranks with <commands>" for the printed line ("" when the 2-rank input is the same).
+std::string two_ranks_label(std::string commands)
 {
-  const std::string dir = dsph_test::work_dir("lmp-pair");
+  if (commands.empty()) return "";
+  std::string out = ", 2 ranks with";
+  std::istringstream lines(commands);
+  for (std::string line; std::getline(lines, line);) out += " " + line + ";";
+  out.pop_back();
+  return out;
+}
+
+// `two_ranks_settings` is added to the 2-rank input only, after the header;
+// `two_ranks_after_read` after read_data (the box exists).
+void expect_one_and_two_ranks_agree(int dim, const std::string& options, const std::string& two_ranks_settings = "",
+                                    const std::string& two_ranks_after_read = "")
+{
+  // Every test its own folder (ctest -j).
+  const std::string dir =
+      dsph_test::work_dir(std::string("lmp-pair-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   const std::string materials = dir + "/test-lj.dsph";
   dsph_test::write_text(materials, dsph_test::test_materials_text());
   const std::string name = "impact" + std::to_string(dim) + "d";
@@ -41,7 +57,8 @@ void expect_one_and_two_ranks_agree(int dim, const std::string& options, const s
     const std::string dump = dir + "/" + name + ".np" + std::to_string(ranks) + ".dump";
     std::remove(dump.c_str());
     std::string script = dsph_test::impact_header(dim) + (ranks == 2 ? two_ranks_settings : "") + "read_data " + data +
-                         "\ngroup shot type 2\n" + dsph_test::impact_physics(dim, materials, options);
+                         "\n" +
+                         (ranks == 2 ? two_ranks_after_read : "") + "group shot type 2\n" + dsph_test::impact_physics(dim, materials, options);
     script +=
         "compute props all property/atom rho esph\nthermo_style custom step f_int[1] f_int[2] f_int[3] "
         "f_int[4]\nthermo 10\nrun 50\n";
@@ -50,6 +67,17 @@ void expect_one_and_two_ranks_agree(int dim, const std::string& options, const s
     const auto run = dsph_test::run_lmp(ranks, dir, name + ".np" + std::to_string(ranks), script);
     ASSERT_EQ(run.status, 0) << run.output;
     ASSERT_NE(run.output.find("4 Feb 2025"), std::string::npos) << "not our LAMMPS:\n" << run.output;
+    if (ranks == 2 && !two_ranks_after_read.empty()) {
+      // The balanced split holds: the fuller rank has at most 10 % more atoms than the mean.
+      const auto at = run.output.rfind("Nlocal:");
+      ASSERT_NE(at, std::string::npos) << run.output;
+      std::istringstream in(run.output.substr(at + 7));
+      double mean = 0.0, most = 0.0;
+      std::string word;
+      in >> mean >> word >> most;
+      std::printf("measured: atoms per rank at the end, mean %.0f, largest %.0f\n", mean, most);
+      EXPECT_LE(most, 1.1 * mean);
+    }
     by_ranks.push_back(dump_records(dump));
     ASSERT_GT(by_ranks.back().size(), 100u);
     ASSERT_EQ(by_ranks.back()[0].values.size(), 8u + 21u);
@@ -57,7 +85,7 @@ void expect_one_and_two_ranks_agree(int dim, const std::string& options, const s
   std::string where;
   const double worst = dsph_test::worst_column_difference(by_ranks[0], by_ranks[1], &where);
   std::printf("measured: %dD (%s%s), 1 rank vs 2 ranks after 50 steps, worst column-relative difference %.3g\n", dim,
-              options.c_str(), two_ranks_settings.empty() ? "" : ", 2 ranks with newton off", worst);
+              options.c_str(), two_ranks_label(two_ranks_settings + two_ranks_after_read).c_str(), worst);
   EXPECT_LT(worst, 1e-10) << where;
   double interfaces = 0.0;
   for (const auto& r : by_ranks[0]) interfaces += r.values[8 + 13];
@@ -65,6 +93,15 @@ void expect_one_and_two_ranks_agree(int dim, const std::string& options, const s
 }
 
 }  // namespace
+
+TEST(LmpPair, Impact2dTiledWithRcbBalanceTwoRanksEqualOne)
+{
+  // The ranks start split across y (the plate below, the projectile above: 192 atoms
+  // against 32); fix balance cuts the box again at set-up and every 10 steps, so atoms
+  // and their fix dsph state move between the ranks while the run goes on.
+  expect_one_and_two_ranks_agree(2, "interface dsph viscosity 1.0 1.0 artificial_stress 0.3",
+                                 "comm_style tiled\nprocessors 1 2 1\n", "fix balance all balance 10 1.0 rcb\n");
+}
 
 TEST(LmpPair, Impact2dOneAndTwoRanksAgreeAfter50Steps)
 {
@@ -74,6 +111,12 @@ TEST(LmpPair, Impact2dOneAndTwoRanksAgreeAfter50Steps)
 TEST(LmpPair, Impact3dWithSummationOneAndTwoRanksAgreeAfter50Steps)
 {
   expect_one_and_two_ranks_agree(3, "interface dsph density summation viscosity 1.0 1.0");
+}
+
+TEST(LmpPair, Impact3dAdaptiveTiledWithRcbBalanceTwoRanksEqualOne)
+{
+  expect_one_and_two_ranks_agree(3, "interface adaptive viscosity 1.0 1.0", "comm_style tiled\nprocessors 1 1 2\n",
+                                 "fix balance all balance 10 1.0 rcb\n");
 }
 
 // The pair loops use a newton-off half list whatever the newton setting (no writes to

@@ -21,7 +21,7 @@ import bench  # noqa: E402  (the cases and their inputs)
 
 
 def callgrind(case, args):
-    name = case[0]
+    name = case.name
     out = os.path.join(args.out, f"callgrind.{name}.out")
     lmp, env = bench.lmp_command(case, args, args.steps, os.path.join(args.out, f"profile.{name}.log"))
     cmd = ["valgrind", "--tool=callgrind", "--toggle-collect=LAMMPS_NS::Verlet::run(int)",
@@ -69,21 +69,25 @@ def main():
         sys.exit("profile.py: needs valgrind and callgrind_annotate (Debian package valgrind)")
     args.out = os.path.abspath(args.out)
     os.makedirs(args.out, exist_ok=True)
-    cases = bench.CASES
+    # One rank only; the 3D blocks at bench.py --quick's size; the impacts (which run to
+    # their end time, not --steps) only when asked for by name.
+    args.quick = True
+    known = [c for c in bench.CASES if c.ranks == 1]
+    cases = [c for c in known if c.problem != "impact"]
     if args.only:
         wanted = args.only.split(",")
-        unknown = [w for w in wanted if w not in [c[0] for c in bench.CASES]]
+        unknown = [w for w in wanted if w not in [c.name for c in known]]
         if unknown:
-            sys.exit(f"profile.py: unknown case(s) {unknown}; have {[c[0] for c in bench.CASES]}")
-        cases = [c for c in bench.CASES if c[0] in wanted]
+            sys.exit(f"profile.py: unknown case(s) {unknown}; have {[c.name for c in known]}")
+        cases = [c for c in known if c.name in wanted]
 
     lines = [f"Instructions per particle-step inside Verlet::run, callgrind, {args.steps} steps per case.", ""]
     totals = {}
     for case in cases:
         per_step, log, functions = callgrind(case, args)
-        totals[case[0]] = per_step
-        print(f"profile: {case[0]}: {per_step:.0f} instructions per particle-step", flush=True)
-        lines.append(f"### {case[0]}: {per_step:.0f} instructions per particle-step ({case[5]})")
+        totals[case.name] = per_step
+        print(f"profile: {case.name}: {per_step:.0f} instructions per particle-step", flush=True)
+        lines.append(f"### {case.name}: {per_step:.0f} instructions per particle-step ({case.role})")
         lines.append("")
         lines.append("| instructions / particle-step | share | function | library |")
         lines.append("|---|---|---|---|")

@@ -70,7 +70,7 @@ PairDSPH::PairDSPH(LAMMPS *lmp) :
     interface_velocity(true), density_rate_all(false), contact_all(false),
     calibration_choice(CalibrationChoice::AUTO), summation_calibration(false), viscosity_alpha(0.0),
     viscosity_beta(0.0), artificial_stress_epsilon(0.0), xsph_epsilon(0.0), fix(nullptr),
-    half_list(nullptr), pair_count(0), pair_terms_current(false), pair_terms_step(-1), nmax(0),
+    pair_count(0), pair_terms_current(false), pair_terms_step(-1), nmax(0),
     material(nullptr), volume(nullptr), pressure(nullptr), sound_speed(nullptr),
     inverse_density(nullptr), stress_over_rho(nullptr), artificial(nullptr), spacing(nullptr),
     summed_density(nullptr), velocity_gradient(nullptr), own_material(nullptr),
@@ -444,22 +444,12 @@ void PairDSPH::init_style()
   for (const auto &m : materials)
     if (m.has_strength() || m.strength.viscosity > 0.0) pressure_only = false;
 
-  // The full list serves the operators that need all neighbours of an atom at once (the
-  // interface volumes and the adaptive choice); the half list, built from it, every sum
-  // that can be gathered pair by pair.  Newton off: a pair with a ghost is evaluated on
-  // both ranks, so nothing is written to ghosts and nothing is reverse-communicated.
-  neighbor->add_request(this, NeighConst::REQ_FULL)->set_id(FULL_LIST);
-  neighbor->add_request(this, NeighConst::REQ_NEWTON_OFF)->set_id(HALF_LIST);
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairDSPH::init_list(int id, NeighList *ptr)
-{
-  if (id == FULL_LIST)
-    list = ptr;
-  else
-    half_list = ptr;
+  // One full list.  It serves the operators that need all neighbours of an atom at once
+  // (the interface volumes and the adaptive choice) as it is; every sum that can be
+  // gathered pair by pair takes its pairs j > i (build_pair_terms), which are the pairs of
+  // a newton-off half list: a pair with a ghost is evaluated on both ranks, so nothing is
+  // written to ghosts and nothing is reverse-communicated.
+  neighbor->add_request(this, NeighConst::REQ_FULL);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -639,19 +629,25 @@ template <class Visit> void PairDSPH::build_pair_terms(Visit &&visit)
   const dsph::CubicSplineKernel kernel(domain->dimension, smoothing_length());
   double **x = atom->x;
   const double cutoff_squared = cutoff * cutoff;
-  // Room for every pair of the list (those beyond the cutoff are dropped), so the loop
-  // writes without a capacity check.
-  std::size_t listed = 0;
-  for (int ii = 0; ii < half_list->inum; ++ii) listed += half_list->numneigh[half_list->ilist[ii]];
-  if (pair_terms.size() < listed) pair_terms.resize(listed);
+  // The pairs j > i of the full list, in its order: the newton-off half list LAMMPS
+  // would build from it (npair_halffull), without storing it.  Only the pairs inside the
+  // cutoff are kept (about half of those listed with the skin in 3D), so the store grows
+  // when it must instead of holding room for every listed pair.
   std::size_t count = 0;
-  for (int ii = 0; ii < half_list->inum; ++ii) {
-    const int i = half_list->ilist[ii];
-    const int *jlist = half_list->firstneigh[i];
-    const int jnum = half_list->numneigh[i];
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    if (pair_terms.size() < count + jnum) {
+      // reserve first: resize alone would double the capacity
+      const std::size_t room = count + jnum + (count + jnum) / 8;
+      pair_terms.reserve(room);
+      pair_terms.resize(room);
+    }
     for (int n = 0; n < jnum; ++n) {
       const int j = jlist[n] & NEIGHMASK;
+      if (j <= i) continue;
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (rsq >= cutoff_squared) continue;
@@ -744,8 +740,8 @@ template <int D> void PairDSPH::sum_density_in()
     }
     auto &sums =
         gather_pair_sums<D, 1, dsph::kValueSums>(kernel, summed_density, 1, !pair_terms_fresh());
-    for (int ii = 0; ii < half_list->inum; ++ii) {
-      const int i = half_list->ilist[ii];
+    for (int ii = 0; ii < list->inum; ++ii) {
+      const int i = list->ilist[ii];
       set_summed_density(i, own_mass_factor(i) *
                                 sums[i].finish(dsph::Method::isph, Field(summed_density[i])).f(0));
     }
@@ -757,8 +753,8 @@ template <int D> void PairDSPH::sum_density_in()
     summed_density[i] = (number_form ? 1.0 : mass[type[i]]) / volume[i];
   auto &sums = gather_pair_sums<D, 1, dsph::kCorrectedValueSums>(kernel, summed_density, 1, false);
   const dsph::ParticleView view{atom->x[0], volume, material, summed_density};
-  for (int ii = 0; ii < half_list->inum; ++ii) {
-    const int i = half_list->ilist[ii];
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
     const Field fi(summed_density[i]);
     if (interface_method == dsph::Method::adaptive && sums[i].foreign.count > 0) {
       // The adaptive choice needs the neighbours again (the own-material model fit).
@@ -840,8 +836,8 @@ template <int D> void PairDSPH::compute_summation_volumes(const dsph::CubicSplin
   const auto &number_density =
       gather_pair_sums<D, 1, dsph::kWeightSum>(kernel, summed_density, 1, !pair_terms_fresh());
   interface_atoms.clear();
-  for (int ii = 0; ii < half_list->inum; ++ii) {
-    const int i = half_list->ilist[ii];
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
     volume[i] = 1.0 / (number_density[i].same.w + number_density[i].foreign.w);
     if (number_density[i].foreign.count > 0) interface_atoms.push_back(i);
   }
@@ -961,8 +957,8 @@ template <int D, unsigned Sums> void PairDSPH::velocity_gradient_in()
   const bool all_divergence_wanted = density_rate_all && !summation && Sum::Set::kMoment;
   if (all_divergence_wanted && static_cast<int>(all_divergence.size()) < atom->nlocal)
     all_divergence.resize(atom->nlocal);
-  for (int ii = 0; ii < half_list->inum; ++ii) {
-    const int i = half_list->ilist[ii];
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
     L.setZero();
     bool interface, fallback, own;
@@ -1007,8 +1003,8 @@ template <int D, unsigned Sums> void PairDSPH::velocity_gradient_in()
 
   // Strain rate, spin and density rate.
   double max_strain_rate = 0.0;
-  for (int ii = 0; ii < half_list->inum; ++ii) {
-    const int i = half_list->ilist[ii];
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
     const Eigen::Matrix3d Dij = 0.5 * (L + L.transpose());
     double *state = fix->state[i];
@@ -1266,8 +1262,8 @@ template <int D> void PairDSPH::compute_in()
 
   double min_crossing_time = INFINITY;
   tagint min_crossing_atom = 0;
-  for (int ii = 0; ii < half_list->inum; ++ii) {
-    const int i = half_list->ilist[ii];
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
     if (xsph)
       for (int a = 0; a < 3; ++a) fix->state[i][FixDSPH::XSPH + a] *= xsph_epsilon;
     const double speed =
@@ -1447,8 +1443,8 @@ void PairDSPH::add_interface_velocity(const std::vector<Sum> &sums, bool any_own
     if (is_interface(j)) add_front(j, i, VecD(-xji));
   }
   for (int i = 0; i < nlocal + atom->nghost; ++i) interface_distance[i] = 0.0;
-  for (int ii = 0; ii < half_list->inum; ++ii) {
-    const int i = half_list->ilist[ii];
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
     if (std::isfinite(interface_fronts[2 * i + 1]))
       interface_distance[i] =
           dsph::interface_distance(interface_fronts[2 * i], interface_fronts[2 * i + 1]);
@@ -1502,8 +1498,8 @@ void PairDSPH::add_interface_velocity(const std::vector<Sum> &sums, bool any_own
     }
   }
   if constexpr (Sum::Set::kMoment) {    // isph has no own-material gradients
-    for (int ii = 0; ii < half_list->inum; ++ii) {
-      const int i = half_list->ilist[ii];
+    for (int ii = 0; ii < list->inum; ++ii) {
+      const int i = list->ilist[ii];
       if (!own_material[i]) continue;
       const MatD moment = sums[i].same.moment + sums[i].foreign.moment;
       if (!dsph::is_solvable<D>(moment, sums[i].same.count + sums[i].foreign.count)) continue;

@@ -40,7 +40,6 @@ class PairDSPH : public Pair {
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
-  void init_list(int, class NeighList *) override;
   double init_one(int, int) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
@@ -102,9 +101,7 @@ class PairDSPH : public Pair {
   std::vector<int> type_material;           // atom type -> index into materials
 
   FixDSPH *fix;
-  enum { FULL_LIST, HALF_LIST };
-  class NeighList *half_list;    // newton off, built from the full list (`list`)
-  // A pair of the half list inside the cutoff, with its kernel terms W(r) and (dW/dr) / r,
+  // A pair j > i of the full list inside the cutoff, with its kernel terms W(r) and (dW/dr) / r,
   // evaluated once per step for every pass over the pairs.
   struct PairTerm {
     int i, j;

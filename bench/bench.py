@@ -35,11 +35,12 @@ Case = collections.namedtuple("Case", "name problem infile extra plugin role ran
 
 IMPACT3D = "../examples/multilayer-impact/in.impact-3d"
 IMPACT2D = "../examples/multilayer-impact/in.impact-2d"
-# Problem A of the interface-dynamics issue, as examples/multilayer-impact runs it, larger
-# in 3D (17408 atoms at 0.5 mm) and to 3 us (the wave crosses both bonded interfaces).
+# Problem A of the interface-dynamics issue, as examples/multilayer-impact runs it, at half
+# its spacing (2D: 3200 atoms at 0.25 mm, to 6 us; 3D: 17408 atoms at 0.5 mm, to 3 us).
 IMPACT_PHYSICS = {"extra": "viscosity 1.0 1.0 artificial_stress 0.3", "thermo_every": "1000"}
 IMPACT3D_VARS = dict(IMPACT_PHYSICS, dx="0.5e-3", nx_plate="32", ny_plate="8", nx_rod="8", ny_rod="16", t_end="3e-6")
-IMPACT2D_VARS = dict(IMPACT_PHYSICS, t_end="6e-6")
+IMPACT2D_VARS = dict(IMPACT_PHYSICS, dx="0.25e-3", nx_plate="60", ny_plate="20", nx_rod="20", ny_rod="40",
+                     t_end="6e-6")
 RCB = {"comm": "tiled", "balance": "fix balance all balance 50 1.05 rcb"}
 
 # name, problem, LAMMPS input (in bench/), extra -var pairs, needs the plugin, role, ranks
@@ -59,7 +60,10 @@ CASES = [
     Case("solid3d-ulsph", "3d", "in.solid3d.ulsph", {}, False, "3D steel/aluminium: MACHDYN smd/ulsph"),
     Case("solid3d-isph", "3d", "in.solid3d.dsph", {"mode": "isph"}, True, "3D steel/aluminium: pair dsph interface isph"),
     Case("solid3d-dsph", "3d", "in.solid3d.dsph", {"mode": "dsph"}, True, "3D steel/aluminium: pair dsph interface dsph"),
-    Case("solid3d-dsph-np2", "3d", "in.solid3d.dsph", {"mode": "dsph"}, True, "the same on 2 MPI ranks", 2),
+    Case("solid3d-ulsph-np2", "3d", "in.solid3d.ulsph", {}, False, "3D steel/aluminium: MACHDYN smd/ulsph, 2 ranks",
+         2),
+    Case("solid3d-dsph-np2", "3d", "in.solid3d.dsph", {"mode": "dsph"}, True, "3D steel/aluminium: pair dsph, 2 ranks",
+         2),
     Case("impact2d-isph", "impact", IMPACT2D, dict(IMPACT2D_VARS, mode="isph"), True,
          "2D multilayer impact (problem A): interface isph"),
     Case("impact2d-dsph", "impact", IMPACT2D, dict(IMPACT2D_VARS, mode="dsph"), True,
@@ -112,6 +116,7 @@ MEMORY_RATIOS = [
 
 # parallel efficiency T1 / (n Tn): the n-rank case, the 1-rank case, target
 EFFICIENCY = [
+    ("solid3d-ulsph-np2", "solid3d-ulsph", None),
     ("solid3d-dsph-np2", "solid3d-dsph", 0.9),
     ("impact3d-dsph-np2", "impact3d-dsph", None),
     ("impact3d-dsph-np2-rcb", "impact3d-dsph", None),
@@ -312,13 +317,15 @@ def report_lines(cases, summary, args, header):
                 text = f"<= {target:.1f}: met on CPU only"
             lines.append(f"| {num} / {den} | {rw:.2f} | {rc:.2f} | {text} |")
     lines += ["", "Memory per atom: LAMMPS's \"Per MPI rank memory allocation\" (avg, times the ranks; it "
-              "counts what the styles report in memory_usage()) and the process's peak resident size "
-              "(getrusage; it includes the program and its libraries, about 40 MB).", "",
-              "| case | atoms | LAMMPS MB | LAMMPS kB/atom | peak MB | peak kB/atom |", "|---|---|---|---|---|---|"]
+              "counts what the styles report in memory_usage()) and the peak resident size of the largest "
+              "process (getrusage; it includes the program and its libraries, about 20-40 MB; per atom: times "
+              "the ranks).", "",
+              "| case | atoms | LAMMPS MB | LAMMPS kB/atom | peak MB (largest process) | peak kB/atom |",
+              "|---|---|---|---|---|---|"]
     for case in cases:
         s = summary[case.name]
         lines.append(f"| {case.name} | {s['atoms']} | {s['memory_mb']:.1f} | {1e3 * s['memory_mb'] / s['atoms']:.2f} | "
-                     f"{s['peak_mb']:.1f} | {1e3 * s['peak_mb'] / s['atoms']:.2f} |")
+                     f"{s['peak_mb']:.1f} | {1e3 * s['peak_mb'] * s['ranks'] / s['atoms']:.2f} |")
     memory = [r for r in MEMORY_RATIOS if r[0] in summary and r[1] in summary]
     if memory:
         lines += ["", "| memory ratio | LAMMPS | peak | target |", "|---|---|---|---|"]

@@ -1333,7 +1333,9 @@ template <int D> void PairDSPH::compute_corrections()
     moment_count[2 * i] = moment_count[2 * i + 1] = 1;    // the atom itself
   }
   // The moments sum_j grad_i W_ij V_j (x_j - x_i)^T, over the own material (in
-  // own_correction) and over all neighbours (all_correction), then inverted in place.
+  // own_correction) and over all neighbours (all_correction), then inverted in place.  The
+  // own moment only of an atom whose gradient is its own material's: any other takes all
+  // neighbours' matrix for both (below), so gathering its own would be wasted.
   for (std::size_t p = 0; p < pair_count; ++p) {
     const PairTerm &pair = pair_terms[p];
     const int i = pair.i, j = pair.j;
@@ -1346,7 +1348,7 @@ template <int D> void PairDSPH::compute_corrections()
       const MatD term = (grad_i * volume_other) * xji.transpose();
       Eigen::Map<Row>(all_correction[k]).template topLeftCorner<D, D>() += term;
       ++moment_count[2 * k + 1];
-      if (!same) return;
+      if (!same || !own_material[k]) return;
       Eigen::Map<Row>(own_correction[k]).template topLeftCorner<D, D>() += term;
       ++moment_count[2 * k];
     };
@@ -1622,9 +1624,11 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
 double PairDSPH::memory_usage()
 {
   double bytes = static_cast<double>(nmax) * (3 * sizeof(int) + 50 * sizeof(double));
-  bytes += static_cast<double>(gap_sums.capacity() + interface_normal.capacity() +
+  bytes += static_cast<double>(gap_sums.capacity() + all_divergence.capacity() + interface_normal.capacity() +
                                interface_fronts.capacity()) *
            sizeof(double);
+  bytes += static_cast<double>(candidates.capacity() + interface_atoms.capacity() + moment_count.capacity()) *
+           sizeof(int);
   bytes += static_cast<double>(interface_pairs.capacity()) * sizeof(std::size_t);
   std::apply(
       [&](const auto &...sums) {

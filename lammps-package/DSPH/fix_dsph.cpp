@@ -204,6 +204,27 @@ void FixDSPH::pre_exchange()
 }
 
 /* ----------------------------------------------------------------------
+   What to change when an atom's density or energy went bad: the time step if it was
+   longer than the stable one; artificial viscosity if there is none (a shock then has
+   nothing to turn its kinetic energy into heat, at any time step).
+------------------------------------------------------------------------- */
+
+std::string FixDSPH::bad_state_advice() const
+{
+  if (time_step_too_long_at >= 0)
+    return fmt::format("reduce the time step (see f_{}[4]); it was longer than the stable step "
+                       "from step {} on",
+                       id, time_step_too_long_at);
+  if (!pair->has_artificial_viscosity())
+    return fmt::format("the time step was within the stable step, and pair dsph has no artificial "
+                       "viscosity (viscosity 0 0, the default), which a shock or an impact needs: "
+                       "set e.g. viscosity 1.0 1.0 in pair_style dsph, or reduce the time step "
+                       "(see f_{}[4])",
+                       id);
+  return fmt::format("reduce the time step (see f_{}[4])", id);
+}
+
+/* ----------------------------------------------------------------------
    The error for atom i if it is outside a fixed (f) boundary of the box, else empty.
 ------------------------------------------------------------------------- */
 
@@ -288,8 +309,8 @@ void FixDSPH::pre_force(int /*vflag*/)
     rho[i] += dt * drho[i];    // drho = 0 with density summation
     if ((!(rho[i] > 0.0) || !std::isfinite(rho[i]) || !std::isfinite(esph[i])) && failure.empty())
       failure = fmt::format("Fix dsph: atom {} has density {} and energy {} at step {} (must be "
-                            "positive and finite); reduce the time step (see f_{}[4])",
-                            atom->tag[i], rho[i], esph[i], update->ntimestep, id);
+                            "positive and finite); {}",
+                            atom->tag[i], rho[i], esph[i], update->ntimestep, bad_state_advice());
     // After the time step was found too long (check_time_step), a strain of more than 1 in
     // one step (|D| dt) means the run has blown up.  With density summation nothing else
     // stops it, and a shrink-wrapped box then grows with the fleeing atoms until the

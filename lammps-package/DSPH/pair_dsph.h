@@ -55,6 +55,7 @@ class PairDSPH : public Pair {
   }
   double smoothing_length() const { return 0.5 * cutoff; }
   bool density_by_summation() const { return summation; }
+  bool has_artificial_viscosity() const { return viscosity_alpha > 0.0 || viscosity_beta > 0.0; }
   // This pair's force on local atom i in the last evaluation (the force whose work the
   // energy rates desph account for; atom->f also holds other styles' forces).
   const double *pair_force_on(int i) const { return pair_force[i]; }

@@ -3,6 +3,7 @@
 // as a LAMMPS atom-style formula and as C++, and readers for LAMMPS's dumps.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -164,11 +165,18 @@ inline double relative_difference(double a, double b)
   return std::fabs(a - b) / std::max(1.0, std::max(std::fabs(a), std::fabs(b)));
 }
 
+// DSPH_TEST_WORK_DIR/name/<suite>.<test>: every test its own folder, so that tests run
+// under ctest -j do not write each other's files.  Kept across calls within a test.
 inline std::string work_dir(const std::string& name)
 {
-  const std::string dir = std::string(DSPH_TEST_WORK_DIR) + "/" + name;
+  std::filesystem::path dir = std::filesystem::path(DSPH_TEST_WORK_DIR) / name;
+  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
+    std::string test = std::string(info->test_suite_name()) + "." + info->name();
+    std::replace(test.begin(), test.end(), '/', '_');  // parameterised tests have '/' in their names
+    dir /= test;
+  }
   std::filesystem::create_directories(dir);
-  return dir;
+  return dir.string();
 }
 
 }  // namespace dsph_test

@@ -279,6 +279,29 @@ TEST(LmpInterfaceDynamics, AdaptiveFollowsBetterFromNoJumpToTenfold)
 
 // stress_form squared, and the stock mass summation of isph and cspm, across a density jump
 // larger than 2 are unstable (problem B): the pair says so at set-up.
+// Problem A in 3D with pair dsph's defaults (no artificial viscosity) at the stable step:
+// the shock has nothing to dissipate it, an atom's density goes negative (step 86 of
+// about 90), and the stop names the missing viscosity rather than the time step.
+TEST(LmpInterfaceDynamics, ImpactWithoutViscosityStopsNamingIt)
+{
+  const std::string dir = dsph_test::work_dir("lmp-interface-dynamics");
+  const auto run = dsph_test::run_lmp(
+      1, dir, "no-viscosity",
+      "variable dx string 0.5e-3\nvariable nx_plate string 32\nvariable ny_plate string 8\nvariable nx_rod "
+      "string 8\nvariable ny_rod string 16\nvariable t_end string 3e-6\nvariable out string " +
+          dir + "\n" + dsph_test::include_example("multilayer-impact/in.impact-3d"));
+  EXPECT_NE(run.status, 0) << run.output;
+  const auto at = run.output.find("ERROR: Fix dsph: atom ");
+  ASSERT_NE(at, std::string::npos) << run.output;
+  const std::string error = run.output.substr(at, run.output.find('\n', at) - at);
+  std::printf("measured: %s\n", error.c_str());
+  EXPECT_NE(error.find("the time step was within the stable step, and pair dsph has no artificial viscosity "
+                       "(viscosity 0 0, the default), which a shock or an impact needs: set e.g. viscosity 1.0 "
+                       "1.0 in pair_style dsph"),
+            std::string::npos)
+      << error;
+}
+
 TEST(LmpInterfaceDynamics, SquaredFormAcrossALargeDensityJumpWarns)
 {
   const std::string root = DSPH_SOURCE_DIR;

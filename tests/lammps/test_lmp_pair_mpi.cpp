@@ -40,9 +40,7 @@ std::string two_ranks_label(std::string commands)
 void expect_one_and_two_ranks_agree(int dim, const std::string& options, const std::string& two_ranks_settings = "",
                                     const std::string& two_ranks_after_read = "")
 {
-  // Every test its own folder (ctest -j).
-  const std::string dir =
-      dsph_test::work_dir(std::string("lmp-pair-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const std::string dir = dsph_test::work_dir("lmp-pair");
   const std::string materials = dir + "/test-lj.dsph";
   dsph_test::write_text(materials, dsph_test::test_materials_text());
   const std::string name = "impact" + std::to_string(dim) + "d";

@@ -70,13 +70,13 @@ PairDSPH::PairDSPH(LAMMPS *lmp) :
     interface_velocity(true), density_rate_all(false), contact_all(false),
     calibration_choice(CalibrationChoice::AUTO), summation_calibration(false), viscosity_alpha(0.0),
     viscosity_beta(0.0), artificial_stress_epsilon(0.0), xsph_epsilon(0.0), fix(nullptr),
-    pair_count(0), pair_terms_current(false), pair_terms_step(-1), nmax(0),
-    material(nullptr), volume(nullptr), pressure(nullptr), sound_speed(nullptr),
-    inverse_density(nullptr), stress_over_rho(nullptr), artificial(nullptr), spacing(nullptr),
-    summed_density(nullptr), velocity_gradient(nullptr), own_material(nullptr),
-    at_interface(nullptr), interface_distance(nullptr), pair_force(nullptr),
-    own_correction(nullptr), all_correction(nullptr), cooling_scale(nullptr),
-    work_split(WorkSplit::AUTO), consistent_split(false)
+    pair_count(0), pair_terms_current(false), pair_terms_step(-1), nmax(0), material(nullptr),
+    volume(nullptr), pressure(nullptr), sound_speed(nullptr), inverse_density(nullptr),
+    stress_over_rho(nullptr), artificial(nullptr), spacing(nullptr), summed_density(nullptr),
+    velocity_gradient(nullptr), own_material(nullptr), at_interface(nullptr),
+    interface_distance(nullptr), pair_force(nullptr), own_correction(nullptr),
+    all_correction(nullptr), cooling_scale(nullptr), work_split(WorkSplit::AUTO),
+    consistent_split(false)
 {
   restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
   one_coeff = 1;
@@ -1624,10 +1624,11 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
 double PairDSPH::memory_usage()
 {
   double bytes = static_cast<double>(nmax) * (3 * sizeof(int) + 50 * sizeof(double));
-  bytes += static_cast<double>(gap_sums.capacity() + all_divergence.capacity() + interface_normal.capacity() +
-                               interface_fronts.capacity()) *
+  bytes += static_cast<double>(gap_sums.capacity() + all_divergence.capacity() +
+                               interface_normal.capacity() + interface_fronts.capacity()) *
            sizeof(double);
-  bytes += static_cast<double>(candidates.capacity() + interface_atoms.capacity() + moment_count.capacity()) *
+  bytes += static_cast<double>(candidates.capacity() + interface_atoms.capacity() +
+                               moment_count.capacity()) *
            sizeof(int);
   bytes += static_cast<double>(interface_pairs.capacity()) * sizeof(std::size_t);
   std::apply(

@@ -55,8 +55,8 @@ void expect_one_and_two_ranks_agree(int dim, const std::string& options, const s
     const std::string dump = dir + "/" + name + ".np" + std::to_string(ranks) + ".dump";
     std::remove(dump.c_str());
     std::string script = dsph_test::impact_header(dim) + (ranks == 2 ? two_ranks_settings : "") + "read_data " + data +
-                         "\n" +
-                         (ranks == 2 ? two_ranks_after_read : "") + "group shot type 2\n" + dsph_test::impact_physics(dim, materials, options);
+                         "\n" + (ranks == 2 ? two_ranks_after_read : "") + "group shot type 2\n" +
+                         dsph_test::impact_physics(dim, materials, options);
     script +=
         "compute props all property/atom rho esph\nthermo_style custom step f_int[1] f_int[2] f_int[3] "
         "f_int[4]\nthermo 10\nrun 50\n";

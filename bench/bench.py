@@ -276,7 +276,8 @@ def summarise(cases, runs):
             "full": last["full_neighs"], "builds": last["builds"], "first": last.get("thermo_first", {}),
             "last": last.get("thermo_last", {}), "role": case.role, "ranks": case.ranks,
             "cpu_use": statistics.median(r["cpu_fraction"] for r in rs),
-            "memory_mb": max(r["memory_mb"] for r in rs), "peak_mb": max(r["peak_mb"] for r in rs)}
+            "memory_mb": max(r["memory_mb"] for r in rs), "peak_mb": max(r["peak_mb"] for r in rs),
+            "imbalance": f"{last['nlocal'][1]:.0f} / {last['nlocal'][0]:.0f}" if "nlocal" in last else "-"}
     return summary
 
 
@@ -287,7 +288,7 @@ def verdict(value, target, larger_is_better=False):
     return f"{'>=' if larger_is_better else '<='} {target:.1f}: " + ("met" if met else "not met")
 
 
-def report_lines(cases, summary, args, header):
+def report_lines(cases, summary, header):
     lines = [header, ""]
     lines.append("| case | what runs | ranks | atoms | steps | wall us/particle-step | CPU us/particle-step "
                  "| CPU use | neighbours/atom (list) | interface particles first / last step |")
@@ -341,7 +342,7 @@ def report_lines(cases, summary, args, header):
         for many, one, target in efficiency:
             n = summary[many]["ranks"]
             eff = summary[one]["loop"] / (n * summary[many]["loop"])
-            lines.append(f"| {many} | {one} | {n} | {eff:.2f} | {summary[many].get('imbalance', '-')} | "
+            lines.append(f"| {many} | {one} | {n} | {eff:.2f} | {summary[many]['imbalance']} | "
                          f"{verdict(eff, target, larger_is_better=True)} |")
     lines += ["", "Where the loop time goes (wall us/particle-step, medians; pair dsph's density summation and "
               "velocity gradient run in fix dsph's pre_force, so they are under Modify, the stock sph/rhosum's "
@@ -408,17 +409,13 @@ def main():
                   f"{fmt_us(cost)} us/particle-step (wall), {parsed['memory_mb']:.1f} MB", flush=True)
     _, _, load_after = machine_description()
     summary = summarise(cases, runs)
-    for case in cases:
-        nlocal = runs[case.name][-1].get("nlocal")
-        if nlocal:
-            summary[case.name]["imbalance"] = f"{nlocal[1]:.0f} / {nlocal[0]:.0f}"
 
     header = (f"Measured {started:%Y-%m-%d %H:%M %Z} on {platform.node() or 'this machine'}: "
               f"nproc {ncpu}, CPU \"{model}\", load average {load_before[0]:.2f} before and "
               f"{load_after[0]:.2f} after; project {git_description(os.path.dirname(args.bench))}; "
               f"{args.reps} alternating repetition(s), medians" + ("; --quick" if args.quick else "") +
               ("; --scaling" if args.scaling else "") + ".")
-    report = "\n".join(report_lines(cases, summary, args, header)) + "\n"
+    report = "\n".join(report_lines(cases, summary, header)) + "\n"
     print()
     print(report, end="")
     stem = "scaling" if args.scaling else "quick" if args.quick else "bench"

@@ -81,7 +81,7 @@ PairDSPH::PairDSPH(LAMMPS *lmp) :
   restartinfo = 0;    // like the sph styles: re-issue pair_style and pair_coeff after read_restart
   one_coeff = 1;
   single_enable = 0;
-  // Pairs with ghosts are evaluated on both ranks (a newton-off half list) and ghosts get
+  // Pairs with ghosts are evaluated on both ranks (newton off, build_pair_terms) and ghosts get
   // no forces: the virial is tallied per pair, not by fdotr.
   no_virial_fdotr_compute = 1;
   // The largest stage: the two correction matrices and the own-material flag.
@@ -608,7 +608,7 @@ void PairDSPH::point_state(int i)
 }
 
 /* ----------------------------------------------------------------------
-   The pairs of the half list inside the cutoff with their kernel terms, for every pass over
+   The pairs j > i of the full list inside the cutoff with their kernel terms, for every pass over
    the pairs in this step: sum_density() builds them (fix dsph's pre_force) and compute()
    uses them (positions do not move in between), or compute() builds them itself.
 ------------------------------------------------------------------------- */
@@ -712,7 +712,7 @@ void PairDSPH::sum_density()
 
 /* ----------------------------------------------------------------------
    The density operator applied to f = m / V (or to the number density, times the own mass),
-   its sums gathered over the half list.
+   its sums gathered over the step's pairs (pair_terms).
 ------------------------------------------------------------------------- */
 
 template <int D> void PairDSPH::sum_density_in()
@@ -770,7 +770,7 @@ template <int D> void PairDSPH::sum_density_in()
 
 /* ----------------------------------------------------------------------
    The sums of the operator for the NF fields at field[stride * j + c] (with volume[] and
-   material[] of local and ghost atoms), gathered over the half list: each pair once, the
+   material[] of local and ghost atoms), gathered over the step's pairs: each pair once, the
    kernel evaluated once for both atoms, written to local atoms only (a newton-off list
    holds a pair with a ghost on both ranks).  With `build`, this is the step's first pass:
    it finds the pairs (build_pair_terms) as it goes; otherwise it reads them.
@@ -1047,7 +1047,7 @@ void PairDSPH::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   One pass over the half list: forces, energy rates and XSPH, each pair evaluated once and
+   One pass over the step's pairs: forces, energy rates and XSPH, each pair evaluated once and
    written to both atoms (to local atoms only: a newton-off list holds a pair with a ghost
    on both ranks).
 ------------------------------------------------------------------------- */

@@ -152,7 +152,7 @@ class PairDSPH : public Pair {
   std::vector<double> interface_normal;    // per local atom (3), towards other materials
   std::vector<double> interface_fronts;    // per local atom: own front, other front
   std::vector<std::size_t> interface_pairs;    // pair_terms with an interface atom
-  // Per local atom: the operator sums gathered over the half list, one vector for each
+  // Per local atom: the operator sums gathered over the step's pairs, one vector for each
   // kind (dimension, fields, sums) the styles use.
   template <int D>
   using OperatorSumsOfDimension =

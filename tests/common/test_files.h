@@ -14,14 +14,21 @@ namespace dsph_test {
 
 namespace fs = std::filesystem;
 
+// "<suite>.<test>" of the running test, as a folder name ("" outside a test).
+inline std::string current_test_folder()
+{
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  if (!info) return "";
+  std::string name = std::string(info->test_suite_name()) + "." + info->name();
+  std::replace(name.begin(), name.end(), '/', '_');  // parameterised tests have '/' in their names
+  return name;
+}
+
 // A fresh directory per test under DSPH_TEST_WORK_DIR/group, so tests can run in
 // parallel and leave their evidence behind.
 inline fs::path fresh_work_dir(const std::string& group)
 {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string(info->test_suite_name()) + "." + info->name();
-  std::replace(name.begin(), name.end(), '/', '_');  // parameterised tests have '/' in their names
-  const fs::path dir = fs::path(DSPH_TEST_WORK_DIR) / group / name;
+  const fs::path dir = fs::path(DSPH_TEST_WORK_DIR) / group / current_test_folder();
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -169,12 +169,7 @@ inline double relative_difference(double a, double b)
 // under ctest -j do not write each other's files.  Kept across calls within a test.
 inline std::string work_dir(const std::string& name)
 {
-  std::filesystem::path dir = std::filesystem::path(DSPH_TEST_WORK_DIR) / name;
-  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
-    std::string test = std::string(info->test_suite_name()) + "." + info->name();
-    std::replace(test.begin(), test.end(), '/', '_');  // parameterised tests have '/' in their names
-    dir /= test;
-  }
+  const std::filesystem::path dir = std::filesystem::path(DSPH_TEST_WORK_DIR) / name / current_test_folder();
   std::filesystem::create_directories(dir);
   return dir.string();
 }

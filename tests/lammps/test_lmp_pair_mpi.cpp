@@ -117,8 +117,8 @@ TEST(LmpPair, Impact3dAdaptiveTiledWithRcbBalanceTwoRanksEqualOne)
                                  "fix balance all balance 10 1.0 rcb\n");
 }
 
-// The pair loops use a newton-off half list whatever the newton setting (no writes to
-// ghosts, no reverse communication): newton off on 2 ranks gives what newton on (the
+// The pair loops take each pair as a newton-off half list holds it whatever the newton
+// setting (no writes to ghosts, no reverse communication): newton off on 2 ranks gives what newton on (the
 // default) gives on 1.  With interface adaptive the interface atoms also take the full
 // list, ghosts included.
 TEST(LmpPair, Impact2dAdaptiveSummationNewtonOffTwoRanksEqualOne)

@@ -31,8 +31,11 @@ double balsara_factor(const Eigen::Matrix3d& velocity_gradient, double sound_spe
   const Eigen::Matrix3d& L = velocity_gradient;
   const double divergence = std::fabs(L.trace());
   const double curl = Eigen::Vector3d(L(2, 1) - L(1, 2), L(0, 2) - L(2, 0), L(1, 0) - L(0, 1)).norm();
-  // The floor 1e-4 c / h (Balsara's) keeps the factor defined in a flow at rest.
-  return divergence / (divergence + curl + 1.0e-4 * sound_speed / smoothing_length);
+  // The floor 1e-4 c / h (Balsara's) keeps the factor defined in a flow at rest.  An atom
+  // torn far into tension can have c = 0 (c^2 <= 0 there) and no velocity gradient: then
+  // the factor is its limit at rest, 0, not 0 / 0 (which made a 2D long rod's force NaN).
+  const double denominator = divergence + curl + 1.0e-4 * sound_speed / smoothing_length;
+  return denominator > 0.0 ? divergence / denominator : 0.0;
 }
 
 namespace {

@@ -237,6 +237,27 @@ std::string FixDSPH::bad_state_advice(int i) const
 }
 
 /* ----------------------------------------------------------------------
+   The error for atom i if the pair gave it a force or an energy rate that is not finite,
+   else empty.  Found here, the atom is named with the state the pair saw; a step later its
+   position is not finite either and LAMMPS stops with "Non-numeric atom coords" alone.
+------------------------------------------------------------------------- */
+
+std::string FixDSPH::non_finite_rates_of(int i) const
+{
+  const double *f = atom->f[i];
+  if (std::isfinite(f[0]) && std::isfinite(f[1]) && std::isfinite(f[2]) &&
+      std::isfinite(atom->desph[i]))
+    return {};
+  const double *x = atom->x[i], *v = atom->v[i];
+  return fmt::format("Fix dsph {}: atom {} of {} got a force ({}, {}, {}) and an energy rate {} "
+                     "that are not all finite at step {} (position ({}, {}, {}), velocity ({}, "
+                     "{}, {}), density {}, energy {}); {}",
+                     id, atom->tag[i], pair->material_of_type(atom->type[i]).name, f[0], f[1], f[2],
+                     atom->desph[i], update->ntimestep, x[0], x[1], x[2], v[0], v[1], v[2],
+                     atom->rho[i], atom->esph[i], bad_state_advice(i));
+}
+
+/* ----------------------------------------------------------------------
    The error for atom i if it is outside a fixed (f) boundary of the box, else empty.
 ------------------------------------------------------------------------- */
 
@@ -380,6 +401,7 @@ void FixDSPH::final_integrate()
 
   for (int i = 0; i < atom->nlocal; ++i) {
     if (mask[i] & groupbit) {
+      if (non_finite_rates.empty()) non_finite_rates = non_finite_rates_of(i);
       const double dtfm = dtf / mass[type[i]];
       const double correction = work_correction(i, dtfm);
       for (int a = 0; a < 3; ++a) v[i][a] += dtfm * f[i][a];
@@ -412,6 +434,7 @@ void FixDSPH::setup(int /*vflag*/)
 
 void FixDSPH::end_of_step()
 {
+  stop_on_first_failure(error, world, non_finite_rates, FLERR);
   if (adjust_dt) apply_stable_time_step();
   check_time_step();
 }

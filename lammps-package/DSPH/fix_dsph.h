@@ -84,10 +84,12 @@ class FixDSPH : public Fix {
   // An atom outside a fixed boundary of the box found in this step's pre_exchange, reported
   // in pre_force (thermo_modify lost error only).
   std::string left_box;
+  std::string non_finite_rates;    // the first atom whose force or energy rate is not finite
   bigint time_step_too_long_at;    // the step check_time_step() warned at in this run, or -1
 
   void reduce_globals();
   std::string outside_fixed_boundary(int i) const;
+  std::string non_finite_rates_of(int i) const;
   void check_time_step();
   void apply_stable_time_step();
   double work_correction(int i, double dtfm) const;

@@ -408,6 +408,23 @@ void for_every_escaping_atom(const RunOne& run_one)
       }
 }
 
+// A force that is not finite (here fix addforce's, from step 3 on, on the middle atom) is
+// named with the atom and the step in which it came, before the positions take it (LAMMPS
+// would then stop with "Non-numeric atom coords" alone).
+TEST(Hostile, NonFiniteForceIsNamedWithTheAtomAndTheStep)
+{
+  for_every_case([&](const HostileBlock& b, const std::string& mode, const std::string& density) {
+    const std::string what = case_name(b, mode, density);
+    const std::string atom = std::to_string(middle_atom(b));
+    // 1e308 * 10 overflows to inf on that atom only (0 * 10 stays 0 on the others).
+    const Outcome o = run_case("nonfinite", dsph_test::hostile_geometry(b) + dsph_test::random_velocities(b) +
+                                                dsph_test::hostile_physics(b, materials_file(), mode, density) +
+                                                "variable push atom (id==" + atom +
+                                                ")*(step>=3)*1e308*10\nfix push all addforce v_push 0 0\nrun 30\n");
+    expect_error(o, what, {"Fix dsph int: atom " + atom + " of ", "that are not all finite at step 3 (position"});
+  });
+}
+
 // The error comes at the reneighboring that would lose the atom: walls that put it back
 // into the box first (fix wall/reflect at the box faces) are no error.
 TEST(Hostile, AtomLeavingTheBoxIsNamedWithItsStep)

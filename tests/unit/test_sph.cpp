@@ -142,6 +142,9 @@ TEST(BalsaraFactor, OneInCompressionZeroInShearAndRotation)
   EXPECT_NEAR(dsph::balsara_factor(both, c, h), 1e5 / (2e5 + 500.0), 1e-15);
   // At rest the floor keeps it defined.
   EXPECT_EQ(dsph::balsara_factor(Eigen::Matrix3d::Zero(), c, h), 0.0);
+  // So does it without a sound speed (an atom torn far into tension has c = 0).
+  EXPECT_EQ(dsph::balsara_factor(Eigen::Matrix3d::Zero(), 0.0, h), 0.0);
+  EXPECT_NEAR(dsph::balsara_factor(compression, 0.0, h), 1.0, 1e-15);
   // A pair takes the larger factor.
   EXPECT_EQ(dsph::balsara_pair_factor(0.9, 0.3), 0.9);
   EXPECT_EQ(dsph::balsara_pair_factor(0.05, 0.7), 0.7);

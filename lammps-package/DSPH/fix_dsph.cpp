@@ -434,7 +434,11 @@ void FixDSPH::setup(int /*vflag*/)
 
 void FixDSPH::end_of_step()
 {
-  stop_on_first_failure(error, world, non_finite_rates, FLERR);
+  // Taken out before the stop, as left_box is: a library caller that catches the error
+  // and runs again must not be stopped by this step's message.
+  std::string failure;
+  failure.swap(non_finite_rates);
+  stop_on_first_failure(error, world, failure, FLERR);
   if (adjust_dt) apply_stable_time_step();
   check_time_step();
 }

@@ -425,6 +425,22 @@ TEST(Hostile, NonFiniteForceIsNamedWithTheAtomAndTheStep)
   });
 }
 
+// The stop is this step's: a library caller that catches it, takes the broken atom out and
+// runs again is not stopped by the old message.
+TEST(Hostile, RunAfterANonFiniteForceStartsClean)
+{
+  const HostileBlock b{2, true};
+  const std::string atom = std::to_string(middle_atom(b));
+  LammpsSession lmp;
+  const std::string first = lmp.command(
+      "variable dumpfile string " + test_dir() + "/atoms.dump\n" + dsph_test::hostile_geometry(b) +
+      dsph_test::random_velocities(b) + dsph_test::hostile_physics(b, materials_file(), "dsph", "continuity") +
+      "variable push atom (id==" + atom + ")*(step>=3)*1e308*10\nfix push all addforce v_push 0 0\nrun 30\n");
+  EXPECT_NE(first.find("Fix dsph int: atom " + atom + " of "), std::string::npos) << first;
+  EXPECT_EQ(lmp.command("unfix push\ngroup bad id " + atom + "\ndelete_atoms group bad\nrun 10\n"), "");
+  EXPECT_EQ(first_not_finite_atom(lmp.handle()), "");
+}
+
 // The error comes at the reneighboring that would lose the atom: walls that put it back
 // into the box first (fix wall/reflect at the box faces) are no error.
 TEST(Hostile, AtomLeavingTheBoxIsNamedWithItsStep)

@@ -1297,7 +1297,7 @@ template <int D> void PairDSPH::compute_in()
                                                   (!at_interface[i] && !at_interface[j]));
       if (own_split && !in_contact(i, j)) {
         // Each atom first takes its own stress's power on its own strain rate in this pair
-        // (the adjoint of its gradient), the rest of the pair's heating in proportion to it.
+        // (the adjoint of its gradient), the rest of the pair's work in proportion to it.
         const auto own_heat = [&](int k, int other) {
           const VecD g = gradient_of(k, other, grad_w);
           VecD term = pressure_only ? VecD(stress_over_rho[k][0] * g)
@@ -1306,7 +1306,14 @@ template <int D> void PairDSPH::compute_in()
         };
         const double heat_i = own_heat(i, j), heat_j = own_heat(j, i);
         const double total = -force.dot(vij);
-        work_i = -(heat_i + share_of(heat_i, heat_j) * (total - heat_i - heat_j));
+        const double rest = total - heat_i - heat_j;
+        // auto takes a rest that cools from the two atoms as they hold internal energy: an
+        // atom at zero (a free corner under an elastic release) is then not cooled below
+        // it by work its own strain rate does not see (docs/choices.md, "Energy split").
+        const double rest_share = rest < 0.0 && work_split == WorkSplit::AUTO
+                                      ? share_of(std::max(esph[i], 0.0), std::max(esph[j], 0.0))
+                                      : share_of(heat_i, heat_j);
+        work_i = -(heat_i + rest_share * rest);
         work_j = force.dot(vij) - work_i;
       } else if (consistent_split && !in_contact(i, j)) {
         // An interface pair of dsph or adaptive: its heating half and half.  auto draws its

@@ -21,6 +21,7 @@
 #include "dsph_interface_velocity.h"
 #include "dsph_operator_sums.h"
 #include "dsph_sph.h"
+#include "dsph_work_split.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -40,13 +41,7 @@ namespace {
 // Fixed-point steps of the own-material volume at interface atoms (density summation).
 constexpr int INTERFACE_VOLUME_STEPS = 3;
 
-// i's share of a pair's quantity split by the sizes of the two sides' parts a and b.
-double share_of(double a, double b)
-{
-  a = std::fabs(a);
-  b = std::fabs(b);
-  return a + b > 0.0 ? a / (a + b) : 0.5;
-}
+using dsph::share_of;
 
 // Above this ratio of reference densities, stress_form squared and the stock (mass) summation
 // of isph and cspm get a warning (measured: the squared form holds the two-layer column at 2
@@ -1307,18 +1302,22 @@ template <int D> void PairDSPH::compute_in()
         const double heat_i = own_heat(i, j), heat_j = own_heat(j, i);
         const double total = -force.dot(vij);
         const double rest = total - heat_i - heat_j;
-        // auto takes a rest that cools from the two atoms as they hold internal energy: an
-        // atom at zero (a free corner under an elastic release) is then not cooled below
-        // it by work its own strain rate does not see (docs/choices.md, "Energy split").
-        const double rest_share = rest < 0.0 && work_split == WorkSplit::AUTO
-                                      ? share_of(std::max(esph[i], 0.0), std::max(esph[j], 0.0))
-                                      : share_of(heat_i, heat_j);
+        // auto draws a rest that cools from the two atoms as they hold internal energy, each
+        // within its bound for the step (dsph::held_share), the remainder by the own terms'
+        // sizes: an atom at zero (a free corner under an elastic release) is then not cooled
+        // below it by work its own strain rate does not see (docs/choices.md, "Energy split").
+        double rest_share = share_of(heat_i, heat_j);
+        if (rest < 0.0 && work_split == WorkSplit::AUTO)
+          rest_share = dsph::held_share(rest_share, -rest * update->dt, std::max(esph[i], 0.0),
+                                        std::max(esph[j], 0.0), pair_weight * mj * inverse_density[j],
+                                        pair_weight * mi * inverse_density_i);
         work_i = -(heat_i + rest_share * rest);
         work_j = force.dot(vij) - work_i;
       } else if (consistent_split && !in_contact(i, j)) {
         // An interface pair of dsph or adaptive: its heating half and half.  auto draws its
-        // cooling from the two atoms as they hold internal energy, so that the work DSPH's
-        // own-material strain rates do not account for cannot cool an atom below zero.
+        // cooling from the two atoms as they hold internal energy, each within its bound for
+        // the step, the remainder half and half, so that the work DSPH's own-material strain
+        // rates do not account for does not cool an atom below zero.
         // afford shares it half and half as far as each atom can afford its half within the
         // step, which needs every pair's cooling first (after this loop, with the ghosts').
         const double total = -force.dot(vij);
@@ -1328,7 +1327,10 @@ template <int D> void PairDSPH::compute_in()
           if (j_local) cooling_scale[j] -= 0.5 * total;
           work_i = work_j = 0.0;
         } else if (total < 0.0) {
-          work_i = -share_of(std::max(esph[i], 0.0), std::max(esph[j], 0.0)) * total;
+          work_i = -dsph::held_share(0.5, -total * update->dt, std::max(esph[i], 0.0),
+                                     std::max(esph[j], 0.0), pair_weight * mj * inverse_density[j],
+                                     pair_weight * mi * inverse_density_i) *
+                   total;
           work_j = force.dot(vij) - work_i;
         }
       }

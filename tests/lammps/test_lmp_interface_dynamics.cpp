@@ -56,8 +56,8 @@ dsph_test::RunResult run_reduced_a(int ranks, const std::string& name, const std
 // The wave reaches the steel/aluminium interface about 3.5 us in (contact at 1.25 us, 10 mm
 // of steel at 4.6 km/s); the run goes on for more than 600 steps after that.  Total energy
 // (kinetic + internal) is conserved to round-off (fix dsph's compatible energy update) in
-// both density modes, and the internal energy of single atoms stays above the bounds
-// below.  (Thinner plates, which the rod punches through, eject aluminium ahead of it
+// both density modes, and the internal energy of single atoms stays above zero to
+// round-off.  (Thinner plates, which the rod punches through, eject aluminium ahead of it
 // whose energy goes to -2e-3 of the total with dsph: contact at speed, not yet right.)
 TEST(LmpInterfaceDynamics, ReducedImpactPastBondedInterfaceKeepsEnergy)
 {
@@ -97,14 +97,13 @@ TEST(LmpInterfaceDynamics, ReducedImpactPastBondedInterfaceKeepsEnergy)
       EXPECT_LT(worst_after, 1e-10) << mode;
       EXPECT_LT(worst, 1e-10) << mode;
       // isph's forces are the adjoint of its gradient (stress_form auto = corrected): each
-      // atom's work is its own strain's, and no internal energy goes below zero (round-off).
-      // The others take their own strain's power first away from interfaces (work_split
-      // auto; cspm at interfaces too): continuity -0.04 (cspm), -0.12 (dsph), -0.0008 J
-      // (adaptive); summation -5.4, -1.1 and -1.1 J (the summed density is not the one the
-      // work compresses), the shortfall docs/choices.md records.  Without the metals' spall
-      // strengths dsph and adaptive summation reached -154 and -3.3e3 J.
-      const double allowed = mode == "isph" ? 1e-12 : density == "continuity" ? 1e-6 : 1e-4;
-      EXPECT_GT(emin, -allowed * rows.back().esum) << mode << " " << density;
+      // atom's work is its own strain's.  The others take their own strain's power first away
+      // from interfaces (work_split auto; cspm at interfaces too) and draw the rest's cooling,
+      // and an interface pair's, from the atoms that hold internal energy.  So no atom's
+      // internal energy goes below zero beyond round-off in any mode (lowest -1e-14 J of
+      // 2.4e5 J; with the rest shared by the own terms' sizes -0.04 to -5.4 J, the shortfall
+      // docs/choices.md records).
+      EXPECT_GT(emin, -1e-12 * rows.back().esum) << mode << " " << density;
       // The rod is slowed down by the plates (it arrives at 800 m/s).
       EXPECT_GT(rows.back().rod_vy, -750.0) << mode;
     }

@@ -24,11 +24,11 @@ inline double share_of(double a, double b)
 // one step together cannot take more than the atom holds); what the bounds leave is split
 // as `fallback` says.  An atom that holds nothing gives nothing while its partner's bound
 // has room.
-inline double held_share(double fallback, double demand, double held_first, double held_second,
-                         double weight_first, double weight_second)
+inline double held_share(double fallback, double demand, double held_first, double held_second, double weight_first,
+                         double weight_second)
 {
   const double by_held = share_of(held_first, held_second);
-  if (!(demand > 0.0)) return by_held;    // a step of zero length: no bound binds
+  if (!(demand > 0.0)) return by_held;  // a step of zero length: no bound binds
   const double first = std::min(by_held * demand, held_first * weight_first);
   const double second = std::min((1.0 - by_held) * demand, held_second * weight_second);
   return (first + fallback * (demand - first - second)) / demand;

@@ -95,7 +95,9 @@ def main():
     ax_e.set_yscale("log")
     ax_e.set_ylim(1e-18, 1e-2)
     ax_m.set_ylabel("lowest esph (J)")
-    ax_m.set_yscale("symlog", linthresh=1.0)
+    # Decades down to 1e-3 J on both sides of zero: a single atom a little below zero shows.
+    ax_m.set_yscale("symlog", linthresh=1e-3)
+    ax_m.axhline(0.0, color="k", lw=0.5)
     ax_m.set_xlabel("t (us)")
     ax_e.legend(fontsize=7, ncol=2)
     ax_e.set_title("Problem A: energy (kinetic + internal) and the lowest per-atom internal energy")

@@ -1308,9 +1308,9 @@ template <int D> void PairDSPH::compute_in()
         // below it by work its own strain rate does not see (docs/choices.md, "Energy split").
         double rest_share = share_of(heat_i, heat_j);
         if (rest < 0.0 && work_split == WorkSplit::AUTO)
-          rest_share = dsph::held_share(rest_share, -rest * update->dt, std::max(esph[i], 0.0),
-                                        std::max(esph[j], 0.0), pair_weight * mj * inverse_density[j],
-                                        pair_weight * mi * inverse_density_i);
+          rest_share = dsph::held_share(
+              rest_share, -rest * update->dt, std::max(esph[i], 0.0), std::max(esph[j], 0.0),
+              pair_weight * mj * inverse_density[j], pair_weight * mi * inverse_density_i);
         work_i = -(heat_i + rest_share * rest);
         work_j = force.dot(vij) - work_i;
       } else if (consistent_split && !in_contact(i, j)) {

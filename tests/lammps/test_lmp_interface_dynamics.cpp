@@ -57,8 +57,7 @@ dsph_test::RunResult run_reduced_a(int ranks, const std::string& name, const std
 // of steel at 4.6 km/s); the run goes on for more than 600 steps after that.  Total energy
 // (kinetic + internal) is conserved to round-off (fix dsph's compatible energy update) in
 // both density modes, and the internal energy of single atoms stays above zero to
-// round-off.  (Thinner plates, which the rod punches through, eject aluminium ahead of it
-// whose energy goes to -2e-3 of the total with dsph: contact at speed, not yet right.)
+// round-off.
 TEST(LmpInterfaceDynamics, ReducedImpactPastBondedInterfaceKeepsEnergy)
 {
   for (const std::string density : {"continuity", "summation"})

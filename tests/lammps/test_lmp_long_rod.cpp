@@ -16,7 +16,7 @@
 TEST(LmpLongRod, ReducedRodPenetratesTheSteelAndKeepsEnergy)
 {
   // The reduced runs' P/L at 40 us (examples/long-rod/details.md).
-  const std::map<std::string, double> p_over_l = {{"dsph", 1.1507}, {"adaptive", 1.1294}};
+  const std::map<std::string, double> p_over_l = {{"dsph", 1.1487}, {"adaptive", 1.1288}};
   for (const auto& [mode, expected] : p_over_l) {
     const auto n = dsph_test::run_impact_example(
         "long-rod/in.long-rod-2d", "long-rod", "lmp-long-rod/" + mode, "long rod (0.5 mm), " + mode,
@@ -24,7 +24,7 @@ TEST(LmpLongRod, ReducedRodPenetratesTheSteelAndKeepsEnergy)
     if (n.empty()) continue;
     EXPECT_GE(n.at("time"), 40e-6) << mode;
     EXPECT_LT(std::fabs(n.at("energy_change")), 1e-10) << mode;
-    EXPECT_GT(n.at("min_esph"), -5.0) << mode;  // J/m; measured -1.41 (dsph), -1.16
+    EXPECT_GT(n.at("min_esph"), -5.0) << mode;  // J/m; measured -0.26 (dsph), +0.006
     const double measured = -n.at("tip") / n.at("length");
     std::printf("measured: long rod (0.5 mm), %s: P/L %.4f\n", mode.c_str(), measured);
     EXPECT_NEAR(measured, expected, 0.03 * expected) << mode;

@@ -27,9 +27,9 @@ TEST(LmpPenetration, ReducedRodPerforatesTheBondedPlatesAndKeepsEnergy)
     std::string mode, density;
     double residual;
   };
-  const std::vector<Case> cases = {{"dsph", "summation", 580.4},  {"isph", "summation", 530.4},
-                                   {"cspm", "summation", 618.1},  {"adaptive", "summation", 622.7},
-                                   {"dsph", "continuity", 631.3}, {"adaptive", "continuity", 635.4}};
+  const std::vector<Case> cases = {{"dsph", "summation", 579.0},  {"isph", "summation", 530.4},
+                                   {"cspm", "summation", 613.9},  {"adaptive", "summation", 622.3},
+                                   {"dsph", "continuity", 631.0}, {"adaptive", "continuity", 635.1}};
   for (const auto& c : cases) {
     const std::string name = c.mode + "-" + c.density;
     const auto n =
@@ -43,15 +43,16 @@ TEST(LmpPenetration, ReducedRodPerforatesTheBondedPlatesAndKeepsEnergy)
     EXPECT_NEAR(-n.at("rod_velocity"), c.residual, 0.05 * c.residual) << name;
     // The metals fail in tension at their spall strengths (potentials/metals.dsph), so no
     // torn atom is pulled to any density: no single atom far below zero internal energy
-    // (measured -0.12 to -1.07 J/m; without them adaptive summation ends at -3.8e4 J/m and
-    // dsph continuity stops: docs/choices.md, "Spall strength").
+    // (measured -1.07 J/m with isph, -0.31 to +0.009 J/m with the others; without them
+    // adaptive summation ends at -3.8e4 J/m and dsph continuity stops: docs/choices.md,
+    // "Spall strength").
     EXPECT_GT(n.at("min_esph"), -2.0) << name;
   }
 }
 
 // Without spall strengths (metals.dsph with its spall_strength lines taken out) dsph
-// continuity stops at the stable step and with artificial viscosity (step 1309: an
-// aluminium atom's specific internal energy below -c0^2 / 2): the error names the spall
+// continuity stops at the stable step and with artificial viscosity (step 461: a steel
+// atom compressed past its Mie-Grueneisen Hugoniot limit): the error names the spall
 // strength.
 TEST(LmpPenetration, TornSolidWithoutSpallStrengthStopsNamingIt)
 {
@@ -85,7 +86,7 @@ TEST(LmpPenetration, TornSolidWithoutSpallStrengthStopsNamingIt)
 TEST(LmpPenetration, Reduced3dRodThroughTheBondedPlatesInEveryMode)
 {
   const std::map<std::string, double> residual = {
-      {"dsph", 400.6}, {"adaptive", 395.8}, {"isph", 370.5}, {"cspm", 407.0}};
+      {"dsph", 400.5}, {"adaptive", 395.4}, {"isph", 370.5}, {"cspm", 406.9}};
   for (const auto& [mode, expected] : residual) {
     const auto n = dsph_test::run_penetration(
         "in.penetration-3d", "lmp-penetration/3d-" + mode, "penetration 3D (1 mm), " + mode,

@@ -10,7 +10,7 @@ mkdir -p "$dest"
 # The core files the styles need; the tool's CSV and particle-set code stay out.
 cp "$root"/lammps-package/DSPH/*.cpp "$root"/lammps-package/DSPH/*.h "$root"/lammps-package/DSPH/Install.sh "$dest/"
 cp "$root"/src/dsph_kernel.{h,cpp} "$root"/src/dsph_operators.{h,cpp} "$root"/src/dsph_operator_sums.h "$root"/src/dsph_interface_velocity.h "$root"/src/dsph_materials.{h,cpp} \
-  "$root"/src/dsph_sph.{h,cpp} "$dest/"
+  "$root"/src/dsph_sph.{h,cpp} "$root"/src/dsph_work_split.h "$dest/"
 if [ -d "$lammps/doc/src" ]; then
   cp "$root"/lammps-package/doc/*.rst "$lammps/doc/src/"
 fi

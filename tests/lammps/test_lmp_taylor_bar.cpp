@@ -147,6 +147,6 @@ TEST(LmpTaylorBar, BimetalDsphRunsThroughTheRebound)
   EXPECT_GE(numbers.at("time"), 80e-6);
   EXPECT_LT(std::fabs(numbers.at("energy_change")), 1e-9);
   EXPECT_GT(lowest_internal, -1e-6);
-  EXPECT_NEAR(numbers.at("length"), 23.30e-3, 0.01 * 23.30e-3);
+  EXPECT_NEAR(numbers.at("length"), 23.29e-3, 0.01 * 23.29e-3);
   EXPECT_NEAR(numbers.at("foot_radius"), 5.73e-3, 0.02 * 5.73e-3);
 }

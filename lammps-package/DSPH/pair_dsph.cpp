@@ -1199,6 +1199,7 @@ template <int D> void PairDSPH::compute_in()
   };
   for (int i = 0; i < nlocal; ++i) pair_force[i][0] = pair_force[i][1] = pair_force[i][2] = 0.0;
   const bool limited_cooling = limits_cooling();
+  const double dt = update->dt;
   cooling_pairs.clear();
   if (limited_cooling) std::fill(cooling_scale, cooling_scale + nlocal, 0.0);
   // The pairs come grouped by i.  i's state is read once for its pairs (the writes to j's
@@ -1212,6 +1213,7 @@ template <int D> void PairDSPH::compute_in()
     const VecD v_i = velocity_of(i);
     const double mi = mass[type[i]], rho_i = rho[i], sound_speed_i = sound_speed[i];
     const double inverse_density_i = inverse_density[i];
+    const double held_i = std::max(esph[i], 0.0);
     const int material_i = material[i];
     VecD force_current = VecD::Zero();
     double desph_current = 0.0;
@@ -1227,6 +1229,13 @@ template <int D> void PairDSPH::compute_in()
       const VecD vij = v_i - velocity_of(j);
 
       const double mj = mass[type[j]];
+      // i's share of a cooling (a power > 0) that auto draws from the two atoms as they hold
+      // internal energy, each within its bound for the step, the remainder by `fallback`.
+      const auto held_share_of_i = [&](double fallback, double cooling) {
+        return dsph::held_share(fallback, cooling * dt, held_i, std::max(esph[j], 0.0),
+                                pair_weight * mj * inverse_density[j],
+                                pair_weight * mi * inverse_density_i);
+      };
       // Balsara's switch scales the linear term only: the quadratic one keeps atoms from
       // running through each other where the flow shears (docs/choices.md, "Viscosity switch").
       const double alpha =
@@ -1308,9 +1317,7 @@ template <int D> void PairDSPH::compute_in()
         // below it by work its own strain rate does not see (docs/choices.md, "Energy split").
         double rest_share = share_of(heat_i, heat_j);
         if (rest < 0.0 && work_split == WorkSplit::AUTO)
-          rest_share = dsph::held_share(
-              rest_share, -rest * update->dt, std::max(esph[i], 0.0), std::max(esph[j], 0.0),
-              pair_weight * mj * inverse_density[j], pair_weight * mi * inverse_density_i);
+          rest_share = held_share_of_i(rest_share, -rest);
         work_i = -(heat_i + rest_share * rest);
         work_j = force.dot(vij) - work_i;
       } else if (consistent_split && !in_contact(i, j)) {
@@ -1327,10 +1334,7 @@ template <int D> void PairDSPH::compute_in()
           if (j_local) cooling_scale[j] -= 0.5 * total;
           work_i = work_j = 0.0;
         } else if (total < 0.0) {
-          work_i = -dsph::held_share(0.5, -total * update->dt, std::max(esph[i], 0.0),
-                                     std::max(esph[j], 0.0), pair_weight * mj * inverse_density[j],
-                                     pair_weight * mi * inverse_density_i) *
-                   total;
+          work_i = -held_share_of_i(0.5, -total) * total;
           work_j = force.dot(vij) - work_i;
         }
       }

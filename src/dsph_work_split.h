@@ -34,4 +34,14 @@ inline double held_share(double fallback, double demand, double held_first, doub
   return (first + fallback * (demand - first - second)) / demand;
 }
 
+// The fraction of what its neighbours may give that an atom short of internal energy takes:
+// `need` (>= 0) is what it lacks to end the step at zero, `available` the sum over its
+// neighbours j of held_j W_ij V_j (each gives at most that share of what it holds, and the
+// shares of all the short atoms around j add up to less than one).  All of the need where
+// they hold enough, else all they may give.
+inline double shortfall_cover(double need, double available)
+{
+  return available > 0.0 ? std::min(1.0, need / available) : 0.0;
+}
+
 }  // namespace dsph

@@ -1382,6 +1382,7 @@ template <int D> void PairDSPH::compute_in()
   }
   pair_terms_current = false;    // positions move before the next use
   if (limited_cooling) share_interface_cooling(nlocal, esph, desph);
+  if (work_split == WorkSplit::AUTO) cover_shortfalls(nlocal, esph, desph);
 
   double min_crossing_time = INFINITY;
   tagint min_crossing_atom = 0;
@@ -1399,6 +1400,90 @@ template <int D> void PairDSPH::compute_in()
   }
   fix->min_crossing_time = min_crossing_time;
   fix->min_crossing_atom = min_crossing_atom;
+}
+
+/* ----------------------------------------------------------------------
+   work_split auto: an atom whose internal energy the step would take below zero takes what
+   it lacks from its neighbours as they hold energy, each neighbour j at most held_j W_ij V_j
+   (its weight in the short atom's kernel sum), all of them in the same proportion; what
+   they cannot give comes from every atom in proportion to the energy it will hold.  The
+   pairs' work is fixed by the forces, and where the forces are not the adjoint of the
+   strain rates (squared and product forms with CSPM or DSPH gradients) no split of each
+   pair's work can follow every atom's own compression: in an elastic contact the atoms on
+   it, which hold nothing when it lands, were cooled below zero (docs/choices.md, "Energy
+   split").  Moving energy only to where it is missing conserves the total exactly and leaves
+   every step without a short atom as it was.
+------------------------------------------------------------------------- */
+
+void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
+{
+  const double dt = update->dt;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  double **v = atom->v, **f = atom->f, **vest = atom->vest;
+  // The energy fix dsph will give i at the end of the step and the start of the next: its
+  // rate less the work correction of the two half kicks (FixDSPH::work_correction), which
+  // together take the pair force times v + dtfm f - vest, v the half-step velocity.  The
+  // set-up forces of a continued run see the whole-step velocity, which is that half-step
+  // velocity plus dtfm f already (so that two runs give one run's energies).
+  const double dtf = update->setupflag ? 0.0 : 0.5 * dt * force->ftm2v;
+  const auto next_energy = [&](int i) {
+    const double dtfm = dtf / mass[type[i]];
+    double correction = 0.0;
+    for (int a = 0; a < 3; ++a)
+      correction += pair_force[i][a] * (v[i][a] + dtfm * f[i][a] - vest[i][a]);
+    return esph[i] + dt * (desph[i] - correction);
+  };
+  int any = 0;
+  for (int ii = 0; ii < list->inum && !any; ++ii) any = next_energy(list->ilist[ii]) < 0.0;
+  int any_all = 0;
+  MPI_Allreduce(&any, &any_all, 1, MPI_INT, MPI_MAX, world);
+  if (!any_all) return;
+
+  // Per atom: the energy it lacks, then the held energy of its neighbours weighted by W_ij V_j.
+  shortfall.assign(2 * static_cast<std::size_t>(nlocal + atom->nghost), 0.0);
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    shortfall[2 * i] = std::max(-next_energy(i), 0.0);
+  }
+  const auto held_weight = [&](int k, std::size_t p) {
+    return std::max(esph[k], 0.0) * pair_w[p] * mass[type[k]] * inverse_density[k];
+  };
+  for_each_pair([&](std::size_t p, int i, int j) {
+    if (shortfall[2 * i] > 0.0) shortfall[2 * i + 1] += held_weight(j, p);
+    if (j < nlocal && shortfall[2 * j] > 0.0) shortfall[2 * j + 1] += held_weight(i, p);
+  });
+  comm_stage = CommStage::SHORTFALL;
+  comm->forward_comm(this, 2);
+  comm_stage = CommStage::STATE;
+  const auto cover = [&](int k) {
+    return dsph::shortfall_cover(shortfall[2 * k], shortfall[2 * k + 1]);
+  };
+  // A pair with a ghost is on both ranks: each gives or takes for its local atom only.
+  for_each_pair([&](std::size_t p, int i, int j) {
+    if (shortfall[2 * j] > 0.0) desph[i] -= cover(j) * held_weight(i, p) / dt;
+    if (j < nlocal && shortfall[2 * i] > 0.0) desph[j] -= cover(i) * held_weight(j, p) / dt;
+  });
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    if (shortfall[2 * i] > 0.0) desph[i] += cover(i) * shortfall[2 * i + 1] / dt;
+  }
+
+  // What the neighbours could not give (or a giver's own step took below zero) from every atom.
+  double local[2] = {0.0, 0.0}, global[2];    // short, held after the step
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const double next = next_energy(list->ilist[ii]);
+    local[next < 0.0 ? 0 : 1] += std::fabs(next);
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (!(global[0] > 0.0 && global[1] > 0.0)) return;
+  const double taken = std::min(1.0, global[0] / global[1]);    // of each atom's held energy
+  const double given = std::min(1.0, global[1] / global[0]);    // of each short atom's need
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const double next = next_energy(i);
+    desph[i] += (next < 0.0 ? -given * next : -taken * next) / dt;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -1688,6 +1773,13 @@ int PairDSPH::pack_forward_comm(int n, int *list_, double *buf, int pbc_flag, in
     for (int k = 0; k < n; ++k) buf[m++] = cooling_scale[list_[k]];
     return m;
   }
+  if (comm_stage == CommStage::SHORTFALL) {
+    for (int k = 0; k < n; ++k) {
+      buf[m++] = shortfall[2 * list_[k]];
+      buf[m++] = shortfall[2 * list_[k] + 1];
+    }
+    return m;
+  }
   if (comm_stage == CommStage::VELOCITY) {
     for (int k = 0; k < n; ++k) {
       for (int a = 0; a < 3; ++a) buf[m++] = image_velocity(list_[k], atom->v[list_[k]], a);
@@ -1735,6 +1827,13 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; ++i) cooling_scale[i] = buf[m++];
     return;
   }
+  if (comm_stage == CommStage::SHORTFALL) {
+    for (int i = first; i < first + n; ++i) {
+      shortfall[2 * i] = buf[m++];
+      shortfall[2 * i + 1] = buf[m++];
+    }
+    return;
+  }
   if (comm_stage == CommStage::VELOCITY) {
     for (int i = first; i < first + n; ++i) {
       for (int a = 0; a < 3; ++a) atom->v[i][a] = buf[m++];
@@ -1773,9 +1872,10 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
 double PairDSPH::memory_usage()
 {
   double bytes = static_cast<double>(nmax) * work_bytes_per_atom;
-  bytes += static_cast<double>(gap_sums.capacity() + all_divergence.capacity() +
-                               interface_normal.capacity() + interface_fronts.capacity()) *
-           sizeof(double);
+  bytes +=
+      static_cast<double>(gap_sums.capacity() + all_divergence.capacity() + shortfall.capacity() +
+                          interface_normal.capacity() + interface_fronts.capacity()) *
+      sizeof(double);
   bytes += static_cast<double>(candidates.capacity() + interface_atoms.capacity() +
                                moment_count.capacity()) *
            sizeof(int);

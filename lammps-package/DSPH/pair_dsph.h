@@ -140,8 +140,8 @@ class PairDSPH : public Pair {
   // deviatoric stress); inside sum_density() the volumes; for the velocity gradient the
   // velocities, densities and energies, then the own gradients and interface distances;
   // for stress_form corrected with cspm the correction matrices; after the forces the
-  // interface atoms' affordable cooling fractions.
-  enum class CommStage { STATE, VOLUME, VELOCITY, GRADIENT, CORRECTION, COOLING };
+  // interface atoms' affordable cooling fractions (afford) and the atoms' shortfalls (auto).
+  enum class CommStage { STATE, VOLUME, VELOCITY, GRADIENT, CORRECTION, COOLING, SHORTFALL };
   CommStage comm_stage = CommStage::STATE;
   int nmax;
   // Which of the optional work arrays are allocated (grow_work_arrays).
@@ -188,6 +188,11 @@ class PairDSPH : public Pair {
   };
   std::vector<CoolingPair> cooling_pairs;
   void share_interface_cooling(int nlocal, const double *esph, double *desph);
+  // work_split auto: per atom (local + ghost), while some atom is short of internal energy,
+  // what it lacks to end the step at zero and the neighbours' held energy it may draw on
+  // (cover_shortfalls).
+  std::vector<double> shortfall;
+  void cover_shortfalls(int nlocal, const double *esph, double *desph);
   std::vector<double> gap_sums;            // per local atom: the interface-velocity sums (D x D)
   std::vector<double> all_divergence;      // per local atom: CSPM's div v (density_rate all)
   std::vector<double> interface_normal;    // per local atom (3), towards other materials

@@ -279,19 +279,41 @@ TEST(LmpInterfaceDynamics, AdaptiveFollowsBetterFromNoJumpToTenfold)
 // stress_form squared, and the stock mass summation of isph and cspm, across a density jump
 // larger than 2 are unstable (problem B): the pair says so at set-up.
 // Problem A in 3D with pair dsph's defaults (no artificial viscosity) at the stable step:
-// the shock has nothing to dissipate it.  The metals' spall strengths bound the tension, so
-// no density goes negative any more (without them it did at step 86); instead kinetic
-// energy grows out of internal energy until a steel atom's specific internal energy falls
-// below -c0^2 / 2 (step 373 of about 390), and the stop names the missing viscosity
-// rather than the time step.
-TEST(LmpInterfaceDynamics, ImpactWithoutViscosityStopsNamingIt)
+// the shock has nothing to dissipate it, and kinetic energy grows out of internal energy
+// where the pairs' work is taken from atoms that hold none.  work_split auto covers what an
+// atom lacks from its neighbours' energy, so the defaults run to the end with the energy
+// conserved; with `work_split own`, which does not, a steel atom's specific internal energy
+// falls below -c0^2 / 2 (the metals' spall strengths bound the tension, so no density goes
+// negative), and the stop names the missing viscosity rather than the time step.
+TEST(LmpInterfaceDynamics, ImpactWithoutViscosityRunsOrStopsNamingIt)
 {
   const std::string dir = dsph_test::work_dir("lmp-interface-dynamics");
-  const auto run = dsph_test::run_lmp(
-      2, dir, "no-viscosity",
-      "variable dx string 0.5e-3\nvariable nx_plate string 16\nvariable ny_plate string 8\nvariable nx_rod "
-      "string 8\nvariable ny_rod string 16\nvariable out string " +
-          dir + "\n" + dsph_test::include_example("multilayer-impact/in.impact-3d"));
+  const auto run_3d = [&](const std::string& name, const std::string& extra) {
+    return dsph_test::run_lmp(
+        2, dir, name,
+        "variable dx string 0.5e-3\nvariable nx_plate string 16\nvariable ny_plate string 8\nvariable nx_rod "
+        "string 8\nvariable ny_rod string 16\nvariable extra string \"" +
+            extra + "\"\nvariable out string " + dir + "\n" +
+            dsph_test::include_example("multilayer-impact/in.impact-3d"));
+  };
+  const auto defaults = run_3d("no-viscosity", "");
+  ASSERT_EQ(defaults.status, 0) << defaults.output;
+  ASSERT_NE(defaults.output.find("Fix halt condition"), std::string::npos) << defaults.output;
+  const auto rows = thermo_rows(defaults.output);
+  ASSERT_GT(rows.size(), 5u);
+  double worst = 0.0, emin = 0.0;
+  for (const auto& r : rows) {
+    worst = std::max(worst, std::fabs(r.etot - rows.front().etot) / rows.front().etot);
+    emin = std::min(emin, r.emin);
+  }
+  std::printf(
+      "measured: problem A 3D without viscosity: t = %.3g s, energy change %.3g, lowest esph %.3g J, rod "
+      "at %.4g m/s\n",
+      rows.back().time, worst, emin, rows.back().rod_vy);
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_GT(emin, -1e-12 * rows.back().esum);
+
+  const auto run = run_3d("no-viscosity-own", "work_split own");
   EXPECT_NE(run.status, 0) << run.output;
   const auto at = run.output.find("ERROR: Fix dsph: atom ");
   ASSERT_NE(at, std::string::npos) << run.output;
@@ -341,10 +363,11 @@ TEST(LmpInterfaceDynamics, SquaredFormAcrossALargeDensityJumpWarns)
 
 namespace {
 
-// Time, the moving body's mean velocity and the force on it (thermo columns 1, 7 and 9 of
-// the contact-rebound inputs, whose thermo has 12 columns and `force_column` in its header).
+// Time, the lowest single-atom esph, the moving body's mean velocity and the force on it
+// (thermo columns 1, 6, 7 and 9 of the contact-rebound inputs, whose thermo has 12 columns
+// and `force_column` in its header).
 struct ContactRow {
-  double time, velocity, force;
+  double time, emin, velocity, force;
 };
 
 std::vector<ContactRow> run_contact_example(const std::string& input, const std::string& contact,
@@ -356,7 +379,7 @@ std::vector<ContactRow> run_contact_example(const std::string& input, const std:
   const auto run = dsph_test::run_lmp(1, dir, input, script);
   EXPECT_EQ(run.status, 0) << run.output;
   std::vector<ContactRow> rows;
-  for (const auto& v : thermo_table(run.output, force_column, 12)) rows.push_back({v[1], v[7], v[9]});
+  for (const auto& v : thermo_table(run.output, force_column, 12)) rows.push_back({v[1], v[6], v[7], v[9]});
   return rows;
 }
 
@@ -411,6 +434,18 @@ TEST(LmpInterfaceDynamics, DiscReboundsWithContactAndSticksBonded)
       bonded.back().velocity, pull, bonded_parted < 0.0 ? "never" : "yes");
   EXPECT_LT(bonded_parted, 0.0);
   EXPECT_LT(pull, -0.01 * bonded_peak);
+
+  // The atoms on the contact hold nothing when the disc lands, and the pairs' work of the
+  // squared form with DSPH's gradients is not their own compression's: work_split auto
+  // covers what an atom lacks from its neighbours' energy (without that -0.57 J/m bonded
+  // and -0.50 J/m with contact, against the disc's 7.7 J/m of kinetic energy).
+  for (const auto* run : {&rows, &bonded}) {
+    double emin = 0.0;
+    for (const auto& r : *run) emin = std::min(emin, r.emin);
+    std::printf("measured: disc at 5 m/s, contact %s: lowest single-atom esph %.3g J/m\n", run == &rows ? "yes" : "no",
+                emin);
+    EXPECT_GT(emin, -1e-12);
+  }
 }
 
 // examples/contact-rebound/in.bar-impact: an aluminium striker (10 mm) at 5 m/s onto a steel

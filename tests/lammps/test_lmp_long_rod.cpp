@@ -24,7 +24,9 @@ TEST(LmpLongRod, ReducedRodPenetratesTheSteelAndKeepsEnergy)
     if (n.empty()) continue;
     EXPECT_GE(n.at("time"), 40e-6) << mode;
     EXPECT_LT(std::fabs(n.at("energy_change")), 1e-10) << mode;
-    EXPECT_GT(n.at("min_esph"), -5.0) << mode;  // J/m; measured -0.26 (dsph), +0.006
+    // work_split auto covers what an atom lacks from its neighbours' energy (without that
+    // -0.26 J/m with dsph).
+    EXPECT_GT(n.at("min_esph"), -1e-9) << mode;  // J/m
     const double measured = -n.at("tip") / n.at("length");
     std::printf("measured: long rod (0.5 mm), %s: P/L %.4f\n", mode.c_str(), measured);
     EXPECT_NEAR(measured, expected, 0.03 * expected) << mode;

@@ -42,11 +42,11 @@ TEST(LmpPenetration, ReducedRodPerforatesTheBondedPlatesAndKeepsEnergy)
     EXPECT_LT(n.at("tip"), n.at("bottom") - 2e-3) << name;  // out of the rear face
     EXPECT_NEAR(-n.at("rod_velocity"), c.residual, 0.05 * c.residual) << name;
     // The metals fail in tension at their spall strengths (potentials/metals.dsph), so no
-    // torn atom is pulled to any density: no single atom far below zero internal energy
-    // (measured -1.07 J/m with isph, -0.31 to +0.009 J/m with the others; without them
-    // adaptive summation ends at -3.8e4 J/m and dsph continuity stops: docs/choices.md,
-    // "Spall strength").
-    EXPECT_GT(n.at("min_esph"), -2.0) << name;
+    // torn atom is pulled to any density (without them adaptive summation ends at -3.8e4
+    // J/m and dsph continuity stops: docs/choices.md, "Spall strength"), and work_split
+    // auto covers what an atom lacks from its neighbours' energy: no single atom below zero
+    // internal energy (without that -1.07 J/m with isph, -0.31 J/m with dsph continuity).
+    EXPECT_GT(n.at("min_esph"), -1e-9) << name;
   }
 }
 
@@ -94,7 +94,7 @@ TEST(LmpPenetration, Reduced3dRodThroughTheBondedPlatesInEveryMode)
     if (n.empty()) continue;
     EXPECT_GE(n.at("time"), 15e-6) << mode;
     EXPECT_LT(std::fabs(n.at("energy_change")), 1e-10) << mode;
-    EXPECT_GT(n.at("min_esph"), -1e-6) << mode;
+    EXPECT_GT(n.at("min_esph"), -1e-9) << mode;
     EXPECT_LT(n.at("tip"), n.at("bottom")) << mode;
     EXPECT_NEAR(-n.at("rod_velocity"), expected, 0.05 * expected) << mode;
   }

@@ -33,3 +33,14 @@ TEST(WorkSplit, HeldShareDrawsAsTheAtomsHoldWithinTheirBounds)
   // Neither holds anything: the fallback.
   EXPECT_DOUBLE_EQ(dsph::held_share(0.3, 1e-3, 0.0, 0.0, 0.05, 0.05), 0.3);
 }
+
+TEST(WorkSplit, ShortfallCoverTakesWhatIsMissingOrAllThatMayBeGiven)
+{
+  // Neighbours that may give 0.4 cover a need of 0.1: each gives a quarter of its part.
+  EXPECT_DOUBLE_EQ(dsph::shortfall_cover(0.1, 0.4), 0.25);
+  // A need beyond what they may give takes all of it.
+  EXPECT_DOUBLE_EQ(dsph::shortfall_cover(2.0, 0.4), 1.0);
+  // Neighbours that hold nothing give nothing (no division by zero).
+  EXPECT_DOUBLE_EQ(dsph::shortfall_cover(0.1, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(dsph::shortfall_cover(0.0, 0.4), 0.0);
+}

@@ -73,6 +73,9 @@ class FixDSPH : public Fix {
   // What to change when atom i's state went bad in a step (pair dsph's errors use it too).
   std::string bad_state_advice(int i) const;
 
+  // What the pair force's work over a kick of dtfm f / 2 adds beyond its rate with vest.
+  double work_correction(int i, double dtfm) const;
+
  private:
   double cfl;
   bool adjust_dt;            // each step takes the stable time step of the last forces
@@ -92,7 +95,6 @@ class FixDSPH : public Fix {
   std::string non_finite_rates_of(int i) const;
   void check_time_step();
   void apply_stable_time_step();
-  double work_correction(int i, double dtfm) const;
 };
 
 }    // namespace LAMMPS_NS

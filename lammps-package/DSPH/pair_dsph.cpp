@@ -1420,19 +1420,14 @@ void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
   const double dt = update->dt;
   const double *mass = atom->mass;
   const int *type = atom->type;
-  double **v = atom->v, **f = atom->f, **vest = atom->vest;
   // The energy fix dsph will give i at the end of the step and the start of the next: its
-  // rate less the work correction of the two half kicks (FixDSPH::work_correction), which
-  // together take the pair force times v + dtfm f - vest, v the half-step velocity.  The
-  // set-up forces of a continued run see the whole-step velocity, which is that half-step
-  // velocity plus dtfm f already (so that two runs give one run's energies).
-  const double dtf = update->setupflag ? 0.0 : 0.5 * dt * force->ftm2v;
+  // rate less the work corrections of the two half kicks, which together are one correction
+  // over a kick of dtfm f (FixDSPH::work_correction with 2 dtfm), v the half-step velocity.
+  // The set-up forces of a continued run see the whole-step velocity, which is that
+  // half-step velocity plus dtfm f already (so that two runs give one run's energies).
+  const double dtf = update->setupflag ? 0.0 : dt * force->ftm2v;
   const auto next_energy = [&](int i) {
-    const double dtfm = dtf / mass[type[i]];
-    double correction = 0.0;
-    for (int a = 0; a < 3; ++a)
-      correction += pair_force[i][a] * (v[i][a] + dtfm * f[i][a] - vest[i][a]);
-    return esph[i] + dt * (desph[i] - correction);
+    return esph[i] + dt * (desph[i] - fix->work_correction(i, dtf / mass[type[i]]));
   };
   int any = 0;
   for (int ii = 0; ii < list->inum && !any; ++ii) any = next_energy(list->ilist[ii]) < 0.0;

@@ -243,6 +243,18 @@ double sound_speed(const Material& material, double rho, double specific_interna
   return c;
 }
 
+bool Material::energy_dependent() const
+{
+  const bool heated = strength.type == StrengthType::johnson_cook && strength.thermal_softening &&
+                      strength.specific_heat > 0.0;
+  switch (eos.type) {
+    case EosType::tait: return heated;
+    case EosType::ideal_gas: return true;
+    case EosType::mie_gruneisen: return eos.gamma0 != 0.0 || heated;
+  }
+  return true;
+}
+
 double temperature_from_energy(const Material& material, double specific_internal_energy)
 {
   const Strength& st = material.strength;

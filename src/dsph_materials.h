@@ -99,6 +99,10 @@ struct Material {
   // step or an artificial viscosity uses before a particle has its own state.
   double reference_sound_speed() const;
   bool has_strength() const { return strength.type != StrengthType::none; }
+  // Whether the pressure, the sound speed or the flow stress depend on the internal energy
+  // (ideal gas, Mie-Grueneisen with Gamma0 != 0, Johnson-Cook heated through specific_heat):
+  // where none does, the internal energy is a record that never acts back on the motion.
+  bool energy_dependent() const;
   // Whether pressure p is at (or below) the spall limit: the material has failed in tension.
   bool at_spall_limit(double p) const { return eos.spall_strength > 0.0 && p <= -eos.spall_strength; }
 };

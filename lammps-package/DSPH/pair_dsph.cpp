@@ -415,6 +415,12 @@ void PairDSPH::init_style()
       else if (stress_form == StressForm::AUTO)
         form = PRODUCT_PAIR;
     }
+  // auto keeps single atoms' internal energy from going below zero only where it acts back
+  // on the motion; elsewhere (Tait fluids) it is a record whose total is conserved.
+  energy_dependent.resize(nmaterials);
+  for (int a = 0; a < nmaterials; ++a) energy_dependent[a] = materials[a].energy_dependent();
+  any_energy_dependent = std::any_of(energy_dependent.begin(), energy_dependent.end(),
+                                     [](char dependent) { return dependent != 0; });
   contact_pair.assign(nmaterials * nmaterials, 0);
   for (int a = 0; a < nmaterials; ++a)
     for (int b = 0; b < nmaterials; ++b) contact_pair[a * nmaterials + b] = contact_all && a != b;
@@ -1215,6 +1221,7 @@ template <int D> void PairDSPH::compute_in()
     const double inverse_density_i = inverse_density[i];
     const double held_i = std::max(esph[i], 0.0);
     const int material_i = material[i];
+    const bool energy_dependent_i = energy_dependent[material_i] != 0;
     VecD force_current = VecD::Zero();
     double desph_current = 0.0;
     for (std::size_t p = pair_first[ii]; p < pair_first[ii + 1]; ++p) {
@@ -1252,6 +1259,9 @@ template <int D> void PairDSPH::compute_in()
       // 2 / (rho_i + rho_j) (weighted: the density-weighted interface stress, which balances a
       // bonded interface under a common acceleration; docs/choices.md, "Interface dynamics").
       const char form = pair_form[material_i * nmaterials + material[j]];
+      // auto draws a cooling from the atoms as they hold energy where it acts on the state.
+      const bool draw_held = work_split == WorkSplit::AUTO &&
+                             (energy_dependent_i || energy_dependent[material[j]] != 0);
       const double mean_weight = form == WEIGHTED_PAIR ? 2.0 / (rho_i + rho[j]) : 0.0;
       const double weight_i = form == SQUARED_PAIR   ? inverse_density_i
                               : form == PRODUCT_PAIR ? inverse_density[j]
@@ -1316,7 +1326,7 @@ template <int D> void PairDSPH::compute_in()
         // sizes: an atom at zero (a free corner under an elastic release) is then not cooled
         // below it by work its own strain rate does not see (docs/choices.md, "Energy split").
         double rest_share = share_of(heat_i, heat_j);
-        if (rest < 0.0 && work_split == WorkSplit::AUTO)
+        if (rest < 0.0 && draw_held)
           rest_share = held_share_of_i(rest_share, -rest);
         work_i = -(heat_i + rest_share * rest);
         work_j = force.dot(vij) - work_i;
@@ -1334,7 +1344,7 @@ template <int D> void PairDSPH::compute_in()
           if (j_local) cooling_scale[j] -= 0.5 * total;
           work_i = work_j = 0.0;
         } else if (total < 0.0) {
-          work_i = -held_share_of_i(0.5, -total) * total;
+          work_i = -(draw_held ? held_share_of_i(0.5, -total) : 0.5) * total;
           work_j = force.dot(vij) - work_i;
         }
       }
@@ -1412,11 +1422,13 @@ template <int D> void PairDSPH::compute_in()
    pair's work can follow every atom's own compression: in an elastic contact the atoms on
    it, which hold nothing when it lands, were cooled below zero (docs/choices.md, "Energy
    split").  Moving energy only to where it is missing conserves the total exactly and leaves
-   every step without a short atom as it was.
+   every step without a short atom as it was.  Only atoms of materials whose state depends on
+   the energy (Material::energy_dependent) are covered: a Tait fluid's energy is a record.
 ------------------------------------------------------------------------- */
 
 void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
 {
+  if (!any_energy_dependent) return;
   const double dt = update->dt;
   const double *mass = atom->mass;
   const int *type = atom->type;
@@ -1429,8 +1441,12 @@ void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
   const auto next_energy = [&](int i) {
     return esph[i] + dt * (desph[i] - fix->work_correction(i, dtf / mass[type[i]]));
   };
+  // Only an atom whose material's state depends on its energy can be short.
+  const auto short_of = [&](int i) {
+    return energy_dependent[material[i]] ? std::max(-next_energy(i), 0.0) : 0.0;
+  };
   int any = 0;
-  for (int ii = 0; ii < list->inum && !any; ++ii) any = next_energy(list->ilist[ii]) < 0.0;
+  for (int ii = 0; ii < list->inum && !any; ++ii) any = short_of(list->ilist[ii]) > 0.0;
   int any_all = 0;
   MPI_Allreduce(&any, &any_all, 1, MPI_INT, MPI_MAX, world);
   if (!any_all) return;
@@ -1439,7 +1455,7 @@ void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
   shortfall.assign(2 * static_cast<std::size_t>(nlocal + atom->nghost), 0.0);
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    shortfall[2 * i] = std::max(-next_energy(i), 0.0);
+    shortfall[2 * i] = short_of(i);
   }
   const auto held_weight = [&](int k, std::size_t p) {
     return std::max(esph[k], 0.0) * pair_w[p] * mass[type[k]] * inverse_density[k];
@@ -1467,8 +1483,9 @@ void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
   // What the neighbours could not give (or a giver's own step took below zero) from every atom.
   double local[2] = {0.0, 0.0}, global[2];    // short, held after the step
   for (int ii = 0; ii < list->inum; ++ii) {
-    const double next = next_energy(list->ilist[ii]);
-    local[next < 0.0 ? 0 : 1] += std::fabs(next);
+    const int i = list->ilist[ii];
+    local[0] += short_of(i);
+    local[1] += std::max(next_energy(i), 0.0);
   }
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
   if (!(global[0] > 0.0 && global[1] > 0.0)) return;
@@ -1477,7 +1494,7 @@ void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const double next = next_energy(i);
-    desph[i] += (next < 0.0 ? -given * next : -taken * next) / dt;
+    desph[i] += (next < 0.0 ? given * short_of(i) : -taken * next) / dt;
   }
 }
 

@@ -192,6 +192,9 @@ class PairDSPH : public Pair {
   // what it lacks to end the step at zero and the neighbours' held energy it may draw on
   // (cover_shortfalls).
   std::vector<double> shortfall;
+  // Per material: whether its state depends on its internal energy (Material::energy_dependent).
+  std::vector<char> energy_dependent;
+  bool any_energy_dependent = true;
   void cover_shortfalls(int nlocal, const double *esph, double *desph);
   std::vector<double> gap_sums;            // per local atom: the interface-velocity sums (D x D)
   std::vector<double> all_divergence;      // per local atom: CSPM's div v (density_rate all)

@@ -157,6 +157,25 @@ TEST(MaterialEos, MieGruneisenSoundSpeedIsTheIsentropicSlope)
 
 // spall_strength bounds the tension of any EOS and leaves compression and the sound speed
 // alone: the Mie-Grueneisen copper expanded 5 % (p about -7 GPa) is held at -2 GPa.
+TEST(MaterialEos, EnergyDependentWhereTheEnergyActsOnPressureOrStrength)
+{
+  EXPECT_FALSE(water().energy_dependent());
+  EXPECT_TRUE(parse_one("units lj\nmaterial gas\n density 1\n eos ideal_gas\n gamma 1.4\n strength none\n")
+                  .energy_dependent());
+  EXPECT_TRUE(copper_epp().energy_dependent());
+  Material cold = copper_epp();
+  cold.eos.gamma0 = 0.0;    // p on the Hugoniot alone
+  EXPECT_FALSE(cold.energy_dependent());
+  Material tait_jc = copper_jc(true);
+  tait_jc.eos.type = dsph::EosType::tait;
+  EXPECT_TRUE(tait_jc.energy_dependent());    // heated through specific_heat
+  tait_jc.strength.specific_heat = 0.0;
+  EXPECT_FALSE(tait_jc.energy_dependent());
+  Material tait_cold_jc = copper_jc(false);
+  tait_cold_jc.eos.type = dsph::EosType::tait;
+  EXPECT_FALSE(tait_cold_jc.energy_dependent());
+}
+
 TEST(MaterialEos, SpallStrengthBoundsTheTensionOnly)
 {
   const Material plain = copper_epp();

@@ -245,8 +245,8 @@ double sound_speed(const Material& material, double rho, double specific_interna
 
 bool Material::energy_dependent() const
 {
-  const bool heated = strength.type == StrengthType::johnson_cook && strength.thermal_softening &&
-                      strength.specific_heat > 0.0;
+  const bool heated =
+      strength.type == StrengthType::johnson_cook && strength.thermal_softening && strength.specific_heat > 0.0;
   switch (eos.type) {
     case EosType::tait: return heated;
     case EosType::ideal_gas: return true;

@@ -176,6 +176,7 @@ void FixDSPH::initial_integrate(int /*vflag*/)
   const int *mask = atom->mask;
   const double dt = update->dt;
   const double dtf = 0.5 * dt * force->ftm2v;
+  pair->cover_kick_shortfalls();
 
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;

@@ -419,8 +419,10 @@ void PairDSPH::init_style()
   // on the motion; elsewhere (Tait fluids) it is a record whose total is conserved.
   energy_dependent.resize(nmaterials);
   for (int a = 0; a < nmaterials; ++a) energy_dependent[a] = materials[a].energy_dependent();
-  any_energy_dependent = std::any_of(energy_dependent.begin(), energy_dependent.end(),
-                                     [](char dependent) { return dependent != 0; });
+  any_energy_dependent =
+      std::any_of(energy_dependent.begin(), energy_dependent.end(), [](char dependent) {
+        return dependent != 0;
+      });
   contact_pair.assign(nmaterials * nmaterials, 0);
   for (int a = 0; a < nmaterials; ++a)
     for (int b = 0; b < nmaterials; ++b) contact_pair[a * nmaterials + b] = contact_all && a != b;
@@ -1326,8 +1328,7 @@ template <int D> void PairDSPH::compute_in()
         // sizes: an atom at zero (a free corner under an elastic release) is then not cooled
         // below it by work its own strain rate does not see (docs/choices.md, "Energy split").
         double rest_share = share_of(heat_i, heat_j);
-        if (rest < 0.0 && draw_held)
-          rest_share = held_share_of_i(rest_share, -rest);
+        if (rest < 0.0 && draw_held) rest_share = held_share_of_i(rest_share, -rest);
         work_i = -(heat_i + rest_share * rest);
         work_j = force.dot(vij) - work_i;
       } else if (consistent_split && !in_contact(i, j)) {
@@ -1430,6 +1431,7 @@ void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
 {
   if (!any_energy_dependent) return;
   const double dt = update->dt;
+  cover_time_step = dt;
   const double *mass = atom->mass;
   const int *type = atom->type;
   // The energy fix dsph will give i at the end of the step and the start of the next: its
@@ -1481,11 +1483,26 @@ void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
   }
 
   // What the neighbours could not give (or a giver's own step took below zero) from every atom.
+  top_up_from_all(next_energy, [&](int i, double energy) {
+    desph[i] += energy / dt;
+  });
+}
+
+/* ----------------------------------------------------------------------
+   What short atoms (energy-dependent materials) still lack after `next_energy` from every
+   atom in proportion to the energy it will hold, handed out by add(i, energy): the same
+   fraction of every need, and of every holding, so that the total is unchanged.
+------------------------------------------------------------------------- */
+
+template <class NextEnergy, class Add>
+void PairDSPH::top_up_from_all(const NextEnergy &next_energy, const Add &add)
+{
   double local[2] = {0.0, 0.0}, global[2];    // short, held after the step
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    local[0] += short_of(i);
-    local[1] += std::max(next_energy(i), 0.0);
+    const double next = next_energy(i);
+    if (next < 0.0 && energy_dependent[material[i]]) local[0] -= next;
+    local[1] += std::max(next, 0.0);
   }
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
   if (!(global[0] > 0.0 && global[1] > 0.0)) return;
@@ -1494,8 +1511,38 @@ void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const double next = next_energy(i);
-    desph[i] += (next < 0.0 ? given * short_of(i) : -taken * next) / dt;
+    if (next >= 0.0)
+      add(i, -taken * next);
+    else if (energy_dependent[material[i]])
+      add(i, -given * next);
   }
+}
+
+/* ----------------------------------------------------------------------
+   fix dsph's first half kick, when the time step changed since the forces (adjust_dt):
+   cover_shortfalls predicted the step's energy with the time step of the forces for both
+   half kicks, and a longer step of the second takes more.  What an atom's kick would still
+   take it below zero comes from every atom as the energy it will hold (one collective; it
+   is a small part of one half step's work).
+------------------------------------------------------------------------- */
+
+void PairDSPH::cover_kick_shortfalls()
+{
+  if (work_split != WorkSplit::AUTO || !any_energy_dependent || update->dt == cover_time_step)
+    return;
+  cover_time_step = update->dt;
+  const double half_dt = 0.5 * update->dt;
+  const double dtf = 0.5 * update->dt * force->ftm2v;
+  double *esph = atom->esph;
+  const double *desph = atom->desph;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const auto after_kick = [&](int i) {
+    return esph[i] + half_dt * (desph[i] - fix->work_correction(i, dtf / mass[type[i]]));
+  };
+  top_up_from_all(after_kick, [&](int i, double energy) {
+    esph[i] += energy;
+  });
 }
 
 /* ----------------------------------------------------------------------

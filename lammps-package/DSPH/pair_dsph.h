@@ -59,6 +59,8 @@ class PairDSPH : public Pair {
   // This pair's force on local atom i in the last evaluation (the force whose work the
   // energy rates desph account for; atom->f also holds other styles' forces).
   const double *pair_force_on(int i) const { return pair_force[i]; }
+  // work_split auto, for fix dsph's first half kick of a step (cover_kick_shortfalls).
+  void cover_kick_shortfalls();
 
  private:
   double cutoff;
@@ -196,6 +198,9 @@ class PairDSPH : public Pair {
   std::vector<char> energy_dependent;
   bool any_energy_dependent = true;
   void cover_shortfalls(int nlocal, const double *esph, double *desph);
+  double cover_time_step = 0.0;    // the time step cover_shortfalls predicted with
+  template <class NextEnergy, class Add>
+  void top_up_from_all(const NextEnergy &next_energy, const Add &add);
   std::vector<double> gap_sums;            // per local atom: the interface-velocity sums (D x D)
   std::vector<double> all_divergence;      // per local atom: CSPM's div v (density_rate all)
   std::vector<double> interface_normal;    // per local atom (3), towards other materials

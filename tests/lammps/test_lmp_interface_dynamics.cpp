@@ -448,6 +448,42 @@ TEST(LmpInterfaceDynamics, DiscReboundsWithContactAndSticksBonded)
   }
 }
 
+// fix dsph adjust_dt gives a step the stable time step of the forces before it, and
+// cover_shortfalls predicts an atom's energy over the step with the time step of its forces:
+// where the step then grows (a short step after a transient, or a user's small timestep
+// under adjust_dt), fix dsph's first half kick covers what the longer step takes.  The disc
+// on the plate, halfway through the landing (atoms on the contact at zero), continued from
+// timestep 1e-13 s: the first step takes the stable 7.4e-8 s (without the kick's cover the
+// lowest esph was -1.1e-6 J/m with contact and -3.5e-8 J/m bonded).
+TEST(LmpInterfaceDynamics, TimeStepGrowingUnderAdjustDtKeepsEveryAtomAboveZero)
+{
+  for (const std::string contact : {"yes", "no"}) {
+    const std::string dir = dsph_test::work_dir("lmp-interface-dynamics/dt-jump-" + contact);
+    const std::string script =
+        "variable dx string 1.0e-3\nvariable t_end string 45e-6\n"
+        "variable extra string \"viscosity 0.1 0.0 artificial_stress 0.3 contact " +
+        contact + "\"\n" + dsph_test::include_example("contact-rebound/in.disc-plate") +
+        "unfix stop\ntimestep 1e-13\nthermo 1\nrun 20\n";
+    const auto run = dsph_test::run_lmp(1, dir, "in.disc-plate", script);
+    ASSERT_EQ(run.status, 0) << run.output;
+    const auto rows = thermo_table(run.output, "c_fdisc", 12);
+    ASSERT_GT(rows.size(), 20u);
+    const auto& last = rows.back();
+    double emin = 0.0, worst = 0.0;
+    for (const auto& r : rows) {
+      emin = std::min(emin, r[6]);
+      worst = std::max(worst, std::fabs(r[5] - rows.front()[5]) / rows.front()[5]);
+    }
+    std::printf(
+        "measured: disc at 5 m/s, contact %s, continued from timestep 1e-13 s under adjust_dt: time step %.3g s at "
+        "the end, lowest single-atom esph %.3g J/m, worst relative energy change %.3g\n",
+        contact.c_str(), last[2], emin, worst);
+    EXPECT_GT(last[2], 1e-8);  // the step took the stable time step
+    EXPECT_GT(emin, -1e-12);
+    EXPECT_LT(worst, 1e-10);
+  }
+}
+
 // examples/contact-rebound/in.bar-impact: an aluminium striker (10 mm) at 5 m/s onto a steel
 // bar end on, uniaxial strain, against the one-dimensional elastic-wave solution.  Z = rho
 // c_L with c_L^2 = c0^2 + 4 G / (3 rho0) (metals.dsph): Z_Al = 2703 x 6408.8, Z_steel =

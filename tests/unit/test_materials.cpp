@@ -160,15 +160,15 @@ TEST(MaterialEos, MieGruneisenSoundSpeedIsTheIsentropicSlope)
 TEST(MaterialEos, EnergyDependentWhereTheEnergyActsOnPressureOrStrength)
 {
   EXPECT_FALSE(water().energy_dependent());
-  EXPECT_TRUE(parse_one("units lj\nmaterial gas\n density 1\n eos ideal_gas\n gamma 1.4\n strength none\n")
-                  .energy_dependent());
+  EXPECT_TRUE(
+      parse_one("units lj\nmaterial gas\n density 1\n eos ideal_gas\n gamma 1.4\n strength none\n").energy_dependent());
   EXPECT_TRUE(copper_epp().energy_dependent());
   Material cold = copper_epp();
-  cold.eos.gamma0 = 0.0;    // p on the Hugoniot alone
+  cold.eos.gamma0 = 0.0;  // p on the Hugoniot alone
   EXPECT_FALSE(cold.energy_dependent());
   Material tait_jc = copper_jc(true);
   tait_jc.eos.type = dsph::EosType::tait;
-  EXPECT_TRUE(tait_jc.energy_dependent());    // heated through specific_heat
+  EXPECT_TRUE(tait_jc.energy_dependent());  // heated through specific_heat
   tait_jc.strength.specific_heat = 0.0;
   EXPECT_FALSE(tait_jc.energy_dependent());
   Material tait_cold_jc = copper_jc(false);

@@ -415,13 +415,15 @@ void PairDSPH::init_style()
       else if (stress_form == StressForm::AUTO)
         form = PRODUCT_PAIR;
     }
-  // auto keeps single atoms' internal energy from going below zero only where it acts back
-  // on the motion; elsewhere (Tait fluids) it is a record whose total is conserved.
-  energy_dependent.resize(nmaterials);
-  for (int a = 0; a < nmaterials; ++a) energy_dependent[a] = materials[a].energy_dependent();
-  any_energy_dependent =
-      std::any_of(energy_dependent.begin(), energy_dependent.end(), [](char dependent) {
-        return dependent != 0;
+  // auto follows each atom's own internal energy (and keeps it from going below zero) where
+  // it acts back on the motion, and in solids, where it is the plastic heating users read;
+  // in a fluid whose state does not depend on it (Tait) only the sum is kept.
+  keeps_atom_energy.resize(nmaterials);
+  for (int a = 0; a < nmaterials; ++a)
+    keeps_atom_energy[a] = materials[a].energy_dependent() || materials[a].has_strength();
+  any_keeps_atom_energy =
+      std::any_of(keeps_atom_energy.begin(), keeps_atom_energy.end(), [](char keeps) {
+        return keeps != 0;
       });
   contact_pair.assign(nmaterials * nmaterials, 0);
   for (int a = 0; a < nmaterials; ++a)
@@ -1223,7 +1225,7 @@ template <int D> void PairDSPH::compute_in()
     const double inverse_density_i = inverse_density[i];
     const double held_i = std::max(esph[i], 0.0);
     const int material_i = material[i];
-    const bool energy_dependent_i = energy_dependent[material_i] != 0;
+    const bool keeps_energy_i = keeps_atom_energy[material_i] != 0;
     VecD force_current = VecD::Zero();
     double desph_current = 0.0;
     for (std::size_t p = pair_first[ii]; p < pair_first[ii + 1]; ++p) {
@@ -1261,9 +1263,11 @@ template <int D> void PairDSPH::compute_in()
       // 2 / (rho_i + rho_j) (weighted: the density-weighted interface stress, which balances a
       // bonded interface under a common acceleration; docs/choices.md, "Interface dynamics").
       const char form = pair_form[material_i * nmaterials + material[j]];
-      // auto draws a cooling from the atoms as they hold energy where it acts on the state.
-      const bool draw_held = work_split == WorkSplit::AUTO &&
-                             (energy_dependent_i || energy_dependent[material[j]] != 0);
+      // auto follows each atom's own work (own split, cooling drawn by the energy held)
+      // where an atom's energy is kept; between two Tait fluids only the sum is, and the
+      // plain half split keeps it at less cost.
+      const bool energy_kept = keeps_energy_i || keeps_atom_energy[material[j]] != 0;
+      const bool draw_held = work_split == WorkSplit::AUTO && energy_kept;
       const double mean_weight = form == WEIGHTED_PAIR ? 2.0 / (rho_i + rho[j]) : 0.0;
       const double weight_i = form == SQUARED_PAIR   ? inverse_density_i
                               : form == PRODUCT_PAIR ? inverse_density[j]
@@ -1307,10 +1311,13 @@ template <int D> void PairDSPH::compute_in()
         push_j = own_j.dot(xij);
       }
       // work_split auto: own away from interfaces (both atoms' gradients CSPM's) and at
-      // interfaces with cspm; half for a pair with an interface atom of dsph or adaptive.
-      const bool own_split = consistent_split && (work_split == WorkSplit::OWN ||
-                                                  interface_method == dsph::Method::cspm ||
-                                                  (!at_interface[i] && !at_interface[j]));
+      // interfaces with cspm; half for a pair with an interface atom of dsph or adaptive,
+      // and for a pair whose energy acts on neither atom's state.
+      const bool own_split =
+          consistent_split &&
+          (work_split == WorkSplit::OWN ||
+           ((work_split != WorkSplit::AUTO || energy_kept) &&
+            (interface_method == dsph::Method::cspm || (!at_interface[i] && !at_interface[j]))));
       if (own_split && !in_contact(i, j)) {
         // Each atom first takes its own stress's power on its own strain rate in this pair
         // (the adjoint of its gradient), the rest of the pair's work in proportion to it.
@@ -1424,12 +1431,13 @@ template <int D> void PairDSPH::compute_in()
    it, which hold nothing when it lands, were cooled below zero (docs/choices.md, "Energy
    split").  Moving energy only to where it is missing conserves the total exactly and leaves
    every step without a short atom as it was.  Only atoms of materials whose state depends on
-   the energy (Material::energy_dependent) are covered: a Tait fluid's energy is a record.
+   the energy (Material::energy_dependent) or that have strength are covered: a Tait fluid's
+   energy is a record whose sum is kept.
 ------------------------------------------------------------------------- */
 
 void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
 {
-  if (!any_energy_dependent) return;
+  if (!any_keeps_atom_energy) return;
   const double dt = update->dt;
   cover_time_step = dt;
   const double *mass = atom->mass;
@@ -1443,9 +1451,9 @@ void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
   const auto next_energy = [&](int i) {
     return esph[i] + dt * (desph[i] - fix->work_correction(i, dtf / mass[type[i]]));
   };
-  // Only an atom whose material's state depends on its energy can be short.
+  // Only an atom whose material keeps each atom's energy (keeps_atom_energy) can be short.
   const auto short_of = [&](int i) {
-    return energy_dependent[material[i]] ? std::max(-next_energy(i), 0.0) : 0.0;
+    return keeps_atom_energy[material[i]] ? std::max(-next_energy(i), 0.0) : 0.0;
   };
   int any = 0;
   for (int ii = 0; ii < list->inum && !any; ++ii) any = short_of(list->ilist[ii]) > 0.0;
@@ -1489,7 +1497,7 @@ void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
 }
 
 /* ----------------------------------------------------------------------
-   What short atoms (energy-dependent materials) still lack after `next_energy` from every
+   What short atoms (of materials that keep each atom's energy) still lack after `next_energy` from every
    atom in proportion to the energy it will hold, handed out by add(i, energy): the same
    fraction of every need, and of every holding, so that the total is unchanged.
 ------------------------------------------------------------------------- */
@@ -1501,7 +1509,7 @@ void PairDSPH::top_up_from_all(const NextEnergy &next_energy, const Add &add)
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     const double next = next_energy(i);
-    if (next < 0.0 && energy_dependent[material[i]]) local[0] -= next;
+    if (next < 0.0 && keeps_atom_energy[material[i]]) local[0] -= next;
     local[1] += std::max(next, 0.0);
   }
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
@@ -1513,7 +1521,7 @@ void PairDSPH::top_up_from_all(const NextEnergy &next_energy, const Add &add)
     const double next = next_energy(i);
     if (next >= 0.0)
       add(i, -taken * next);
-    else if (energy_dependent[material[i]])
+    else if (keeps_atom_energy[material[i]])
       add(i, -given * next);
   }
 }
@@ -1528,7 +1536,7 @@ void PairDSPH::top_up_from_all(const NextEnergy &next_energy, const Add &add)
 
 void PairDSPH::cover_kick_shortfalls()
 {
-  if (work_split != WorkSplit::AUTO || !any_energy_dependent || update->dt == cover_time_step)
+  if (work_split != WorkSplit::AUTO || !any_keeps_atom_energy || update->dt == cover_time_step)
     return;
   cover_time_step = update->dt;
   const double half_dt = 0.5 * update->dt;

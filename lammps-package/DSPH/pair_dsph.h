@@ -194,9 +194,10 @@ class PairDSPH : public Pair {
   // what it lacks to end the step at zero and the neighbours' held energy it may draw on
   // (cover_shortfalls).
   std::vector<double> shortfall;
-  // Per material: whether its state depends on its internal energy (Material::energy_dependent).
-  std::vector<char> energy_dependent;
-  bool any_energy_dependent = true;
+  // Per material: whether auto follows each atom's internal energy (its state depends on it,
+  // Material::energy_dependent, or it has strength), not only the sum (Tait fluids).
+  std::vector<char> keeps_atom_energy;
+  bool any_keeps_atom_energy = true;
   void cover_shortfalls(int nlocal, const double *esph, double *desph);
   double cover_time_step = 0.0;    // the time step cover_shortfalls predicted with
   template <class NextEnergy, class Add>

@@ -427,7 +427,10 @@ TEST(PairDsphEnergy, CorrectedForcesGiveEachAtomItsOwnStrainPower)
 {
   const double isph = worst_own_power_error("pair_style dsph 2.6 interface isph");
   const double cspm = worst_own_power_error("pair_style dsph 2.6 interface cspm stress_form corrected");
-  const double cspm_own = worst_own_power_error("pair_style dsph 2.6 interface cspm");
+  // work_split own: auto shares the work of two Tait atoms half and half (their energy does
+  // not act on the motion).
+  const double cspm_own = worst_own_power_error("pair_style dsph 2.6 interface cspm work_split own");
+  const double cspm_auto = worst_own_power_error("pair_style dsph 2.6 interface cspm");
   const double cspm_half = worst_own_power_error("pair_style dsph 2.6 interface cspm work_split half");
   const double dsph_half = worst_own_power_error("pair_style dsph 2.6 interface dsph");
   std::printf(
@@ -440,6 +443,7 @@ TEST(PairDsphEnergy, CorrectedForcesGiveEachAtomItsOwnStrainPower)
   // to the atoms: the own split is closer than the half split, not exact.
   EXPECT_GT(cspm_own, 1e-2);
   EXPECT_LT(cspm_own, cspm_half);
+  EXPECT_EQ(cspm_auto, cspm_half);
   EXPECT_GT(dsph_half, 1e-2);
 }
 

@@ -170,7 +170,6 @@ void FixDSPH::initial_integrate(int /*vflag*/)
   double **f = atom->f;
   double **vest = atom->vest;
   double *esph = atom->esph;
-  const double *desph = atom->desph;
   const double *mass = atom->mass;
   const int *type = atom->type;
   const int *mask = atom->mask;
@@ -181,7 +180,7 @@ void FixDSPH::initial_integrate(int /*vflag*/)
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / mass[type[i]];
-    esph[i] += 0.5 * dt * (desph[i] - work_correction(i, dtfm));
+    esph[i] = energy_after_first_kick(i, dtfm);
     for (int a = 0; a < 3; ++a) {
       v[i][a] += dtfm * f[i][a];
       vest[i][a] = v[i][a] + dtfm * f[i][a];
@@ -297,6 +296,11 @@ std::string FixDSPH::outside_fixed_boundary(int i) const
    minus the pair forces' work on the velocities: kinetic plus internal energy is
    conserved to round-off by the time integration, not only by the pair terms.
 ------------------------------------------------------------------------- */
+
+double FixDSPH::energy_after_first_kick(int i, double dtfm) const
+{
+  return atom->esph[i] + 0.5 * update->dt * (atom->desph[i] - work_correction(i, dtfm));
+}
 
 double FixDSPH::work_correction(int i, double dtfm) const
 {

@@ -75,6 +75,8 @@ class FixDSPH : public Fix {
 
   // What the pair force's work over a kick of dtfm f / 2 adds beyond its rate with vest.
   double work_correction(int i, double dtfm) const;
+  // Atom i's internal energy after the first half kick of a step (dtfm = dt f / 2m per f).
+  double energy_after_first_kick(int i, double dtfm) const;
 
  private:
   double cfl;

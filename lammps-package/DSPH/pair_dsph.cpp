@@ -1497,9 +1497,10 @@ void PairDSPH::cover_shortfalls(int nlocal, const double *esph, double *desph)
 }
 
 /* ----------------------------------------------------------------------
-   What short atoms (of materials that keep each atom's energy) still lack after `next_energy` from every
-   atom in proportion to the energy it will hold, handed out by add(i, energy): the same
-   fraction of every need, and of every holding, so that the total is unchanged.
+   What short atoms (of materials that keep each atom's energy) still lack after
+   `next_energy`, from every atom in proportion to the energy it will hold, handed out by
+   add(i, energy): the same fraction of every need and of every holding, so that the total
+   is unchanged.
 ------------------------------------------------------------------------- */
 
 template <class NextEnergy, class Add>
@@ -1539,14 +1540,12 @@ void PairDSPH::cover_kick_shortfalls()
   if (work_split != WorkSplit::AUTO || !any_keeps_atom_energy || update->dt == cover_time_step)
     return;
   cover_time_step = update->dt;
-  const double half_dt = 0.5 * update->dt;
   const double dtf = 0.5 * update->dt * force->ftm2v;
   double *esph = atom->esph;
-  const double *desph = atom->desph;
   const double *mass = atom->mass;
   const int *type = atom->type;
   const auto after_kick = [&](int i) {
-    return esph[i] + half_dt * (desph[i] - fix->work_correction(i, dtf / mass[type[i]]));
+    return fix->energy_after_first_kick(i, dtf / mass[type[i]]);
   };
   top_up_from_all(after_kick, [&](int i, double energy) {
     esph[i] += energy;

@@ -155,8 +155,7 @@ TEST(MaterialEos, MieGruneisenSoundSpeedIsTheIsentropicSlope)
   }
 }
 
-// spall_strength bounds the tension of any EOS and leaves compression and the sound speed
-// alone: the Mie-Grueneisen copper expanded 5 % (p about -7 GPa) is held at -2 GPa.
+// Where the internal energy acts on the state, and where it is only a record.
 TEST(MaterialEos, EnergyDependentWhereTheEnergyActsOnPressureOrStrength)
 {
   EXPECT_FALSE(water().energy_dependent());
@@ -176,6 +175,8 @@ TEST(MaterialEos, EnergyDependentWhereTheEnergyActsOnPressureOrStrength)
   EXPECT_FALSE(tait_cold_jc.energy_dependent());
 }
 
+// spall_strength bounds the tension of any EOS and leaves compression and the sound speed
+// alone: the Mie-Grueneisen copper expanded 5 % (p about -7 GPa) is held at -2 GPa.
 TEST(MaterialEos, SpallStrengthBoundsTheTensionOnly)
 {
   const Material plain = copper_epp();

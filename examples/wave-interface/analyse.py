@@ -42,6 +42,9 @@ MATERIALS = {
 # case: (material 1, material 2, interface x, pulse centre x0, length unit label, scale)
 CASES = {
     "fluid": ("light", "heavy", 200.0, 150.0, "x (length units)", 1.0),
+    # The same fluid pulse at the amplitude problem B was posed with (u0/c = 1e-3 per pulse):
+    # the Tait fluid's own nonlinearity, beside the linear theory.
+    "fluid, u0/c 1e-3": ("light", "heavy", 200.0, 150.0, "x (length units)", 1.0),
     **{f"fluid-x{f}": ("light", f"heavy_x{f}", 200.0, 150.0, "x (length units)", 1.0) for f in ("1", "1.5", "2", "10")},
     "copper-steel": ("copper_epp", "steel_4340_epp", 0.1, 0.075, "x (mm)", 1e3),
     "steel-aluminium": ("steel_4340_epp", "aluminium_6061_t6_epp", 0.1, 0.075, "x (mm)", 1e3),
@@ -205,13 +208,13 @@ def main():
         except (OSError, IndexError, ValueError, TypeError):
             kink = float("nan")
         rows.append((case, mode, density, dx, T, R, t_th, r_th, arrival, kink, de, error))
-        if density == "continuity":
+        if density == "continuity" and "," not in case:
             profiles.setdefault((case, dx), []).append((mode, prefix))
     lines = ["| case | interface | density | spacing | T | T error | R | R error | arrival (spacings) | "
              "strain-rate kink, 10-90 % (spacings) | energy change | note |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for case, mode, density, dx, T, R, t_th, r_th, arrival, kink, de, error in rows:
-        spacing = f"{dx:g}" if case == "fluid" else f"{dx * 1e3:g} mm"
+        spacing = f"{dx:g}" if case.startswith("fluid") else f"{dx * 1e3:g} mm"
         if T is None:
             lines.append(f"| {case} | {mode} | {density} | {spacing} | failed | | | | | | {de:.1e} | {error} |")
             continue

@@ -2,11 +2,12 @@
 # ./dsph run wave-interface: stress pulses at normal incidence through bonded interfaces,
 # against impedance theory.  (a) the 4:1 Tait fluids of equal sound speed (problem B),
 # spacing 1, 0.5 and 0.25, every interface mode with density continuity and, at spacing 1, with
-# summation; (b) copper into steel and steel into aluminium (metals.dsph, elastic), spacing
-# 0.5, 0.25 and 0.125 mm.  Each run against the same pulse in its first material alone.
-# Writes wave-interface.md (the table) and one plot per case and spacing.  (c) the
-# criterion sweep: (a) at spacing 1 with impedance ratios 1 to 10 (criterion.md,
-# criterion.png).
+# summation, and at 0.25 also at the amplitude problem B was posed with (nonlinear); (b)
+# copper into steel and steel into aluminium (metals.dsph, elastic), spacing 0.5, 0.25 and
+# 0.125 mm, and 0.0625 mm with WAVE_INTERFACE_FINEST=1 in the environment (20 minutes
+# more).  Each run against the same pulse in its first material alone.  Writes
+# wave-interface.md (the table) and one plot per case and spacing.  (c) the criterion
+# sweep: (a) at spacing 1 with impedance ratios 1 to 10 (criterion.md, criterion.png).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 : "${DSPH_ROOT:?set DSPH_ROOT to the project root}"
@@ -36,12 +37,20 @@ for dx in 1.0 0.5 0.25; do
     done
   done
 done
+# The same fluid pulse at u0/c = 1e-3 per pulse (the amplitude problem B was posed with),
+# spacing 0.25: the Tait fluid's own nonlinearity against the linear theory.
+for mode in isph cspm dsph adaptive; do
+  echo "fluid at u0/c 1e-3, dx 0.25: interface $mode"
+  prefix=fluid-amplitude1e-3-$mode-continuity-dx0.25
+  lmp_pair "$prefix" in.wave-fluid -var mode $mode -var density continuity -var dx 0.25 -var amplitude 2e-3
+  runs+=("fluid, u0/c 1e-3:$mode:continuity:0.25:$DSPH_OUT/$prefix")
+done
 # t_kink = (25 mm - 3 mm / sqrt 2) / c_L of the first metal (copper 4758.7 m/s, steel
 # 5899.6 m/s): the steepest point of the pulse's front at the interface.
 for pair in "copper-steel copper_epp steel_4340_epp 8930.0 7830.0 12.0e-6 4.8077e-6" \
   "steel-aluminium steel_4340_epp aluminium_6061_t6_epp 7830.0 2703.0 10.5e-6 3.8780e-6"; do
   read -r case m1 m2 rho1 rho2 t_end t_kink <<< "$pair"
-  for dx in 0.5e-3 0.25e-3 0.125e-3; do
+  for dx in 0.5e-3 0.25e-3 0.125e-3 ${WAVE_INTERFACE_FINEST:+0.0625e-3}; do
     for mode in isph cspm dsph adaptive; do
       echo "$case, dx $dx: interface $mode"
       prefix=$case-$mode-continuity-dx$dx

@@ -181,11 +181,12 @@ WaveRun run_wave(const std::string& mode, const std::string& density = "continui
   for (int single : {1, 0}) {
     const std::string name = "wave-" + mode + "-" + density + "-" + heavy.name + (single ? "-reference" : "");
     const std::string dir = dsph_test::work_dir("lmp-interface-dynamics/" + name);
-    const std::string script = "variable mode string " + mode + "\nvariable single string " + std::to_string(single) +
-                               "\nvariable density string " + density + "\nvariable out string " + dir +
-                               "\nvariable extra string \"" + extra + "\"\nvariable heavy string " + heavy.name +
-                               "\nvariable ratio string " + std::to_string(heavy.ratio) + "\n" +
-                               dsph_test::include_example("wave-interface/in.wave-fluid");
+    // Problem B as it was posed, u0/c = 1e-3 per pulse (the example runs a linear 1e-5).
+    const std::string script =
+        "variable mode string " + mode + "\nvariable single string " + std::to_string(single) +
+        "\nvariable density string " + density + "\nvariable out string " + dir + "\nvariable extra string \"" + extra +
+        "\"\nvariable heavy string " + heavy.name + "\nvariable ratio string " + std::to_string(heavy.ratio) +
+        "\nvariable amplitude string 2e-3\n" + dsph_test::include_example("wave-interface/in.wave-fluid");
     std::remove((dir + "/wave-final.dump").c_str());
     const auto run = dsph_test::run_lmp(1, dir, name, script);
     EXPECT_EQ(run.status, 0) << run.output;

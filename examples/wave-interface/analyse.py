@@ -39,12 +39,14 @@ MATERIALS = {
     "copper_epp": (8930.0, 3940.0, 47.7e9, "mg"), "steel_4340_epp": (7830.0, 4569.0, 81.8e9, "mg"),
     "aluminium_6061_t6_epp": (2703.0, 5240.0, 27.6e9, "mg"),
 }
+# The fluid pulse at the amplitude problem B was posed with (u0/c = 1e-3 per pulse): the Tait
+# fluid's own nonlinearity, beside the linear theory.  Its rows go in the table; its profiles
+# would repeat the linear fluid's figure.
+NONLINEAR_FLUID = "fluid, u0/c 1e-3"
 # case: (material 1, material 2, interface x, pulse centre x0, length unit label, scale)
 CASES = {
     "fluid": ("light", "heavy", 200.0, 150.0, "x (length units)", 1.0),
-    # The same fluid pulse at the amplitude problem B was posed with (u0/c = 1e-3 per pulse):
-    # the Tait fluid's own nonlinearity, beside the linear theory.
-    "fluid, u0/c 1e-3": ("light", "heavy", 200.0, 150.0, "x (length units)", 1.0),
+    NONLINEAR_FLUID: ("light", "heavy", 200.0, 150.0, "x (length units)", 1.0),
     **{f"fluid-x{f}": ("light", f"heavy_x{f}", 200.0, 150.0, "x (length units)", 1.0) for f in ("1", "1.5", "2", "10")},
     "copper-steel": ("copper_epp", "steel_4340_epp", 0.1, 0.075, "x (mm)", 1e3),
     "steel-aluminium": ("steel_4340_epp", "aluminium_6061_t6_epp", 0.1, 0.075, "x (mm)", 1e3),
@@ -58,6 +60,12 @@ def longitudinal(name):
 
 def impedance(name):
     return MATERIALS[name][0] * longitudinal(name)
+
+
+def spacing_label(case, dx):
+    """The spacing as the tables and figures print it: in length units, or in mm."""
+    scale = CASES[case][5]
+    return f"{dx:g}" if scale == 1.0 else f"{dx * scale:g} mm"
 
 
 def theory(case):
@@ -208,13 +216,13 @@ def main():
         except (OSError, IndexError, ValueError, TypeError):
             kink = float("nan")
         rows.append((case, mode, density, dx, T, R, t_th, r_th, arrival, kink, de, error))
-        if density == "continuity" and "," not in case:
+        if density == "continuity" and case != NONLINEAR_FLUID:
             profiles.setdefault((case, dx), []).append((mode, prefix))
     lines = ["| case | interface | density | spacing | T | T error | R | R error | arrival (spacings) | "
              "strain-rate kink, 10-90 % (spacings) | energy change | note |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for case, mode, density, dx, T, R, t_th, r_th, arrival, kink, de, error in rows:
-        spacing = f"{dx:g}" if case.startswith("fluid") else f"{dx * 1e3:g} mm"
+        spacing = spacing_label(case, dx)
         if T is None:
             lines.append(f"| {case} | {mode} | {density} | {spacing} | failed | | | | | | {de:.1e} | {error} |")
             continue
@@ -240,8 +248,7 @@ def main():
             ax.axvline(x_i * scale, color="k", lw=0.6, ls=":")
             ax.set_ylabel(f"{mode}\n-sigma_xx")
         axes[0].legend(fontsize=7, loc="upper left")
-        spacing = f"{dx:g}" if scale == 1.0 else f"{dx * scale:g} mm"
-        axes[0].set_title(f"{m1} | {m2}, spacing {spacing} (dotted: the interface)", fontsize=10)
+        axes[0].set_title(f"{m1} | {m2}, spacing {spacing_label(case, dx)} (dotted: the interface)", fontsize=10)
         axes[-1].set_xlabel(label)
         fig.tight_layout()
         fig.savefig(os.path.join(outdir, f"wave-{case}-dx{dx:g}.png"), dpi=110)

@@ -66,13 +66,23 @@ inline double interface_fraction(double distance_i, double distance_j)
              : 0.5;
 }
 
+// i's share of a velocity difference v_j - v_i at the interface point half-way between the
+// two (theta_i = 1/2), 2 Z_j / (Z_i + Z_j): the velocity of the acoustic Riemann problem
+// is v_i + share / 2 (v_j - v_i).  The shares of the two sides add up to 2; an even share,
+// 1, when both impedances are zero.  pair dsph weighs i's stress by it in the pair force
+// (stress_form auto with dsph and adaptive: the acoustic interface stress).
+inline double interface_share(double impedance_i, double impedance_j)
+{
+  const double impedances = impedance_i + impedance_j;
+  return impedances > 0.0 ? 2.0 * impedance_j / impedances : 1.0;
+}
+
 // The weight of v_j^R - v_i^L in gap_ij, Z_j / ((Z_i + Z_j) theta_i); zero when both
 // impedances are zero (no sound speed on either side: nothing to share).
 inline double interface_gap_weight(double impedance_i, double impedance_j, double distance_i, double distance_j)
 {
-  const double impedances = impedance_i + impedance_j;
-  if (!(impedances > 0.0)) return 0.0;
-  return impedance_j / (impedances * interface_fraction(distance_i, distance_j));
+  if (!(impedance_i + impedance_j > 0.0)) return 0.0;
+  return 0.5 * interface_share(impedance_i, impedance_j) / interface_fraction(distance_i, distance_j);
 }
 
 // gap_ij of side i against side j (above), xji = x_j - x_i.  Zero when both impedances are

@@ -138,8 +138,9 @@ def kink_width(case, prefix, dx):
 
 
 def log_values(path):
-    """(energy change, lowest esph, error line) of a log; thermo: step time ke esum etot de emin."""
-    de, emin, error, inside = float("nan"), float("nan"), "", False
+    """(energy change, lowest esph, error line) of a log, from the thermo columns v_de and
+    c_emin (in.wave-fluid and in.wave-metal)."""
+    de, emin, error, columns = float("nan"), float("nan"), "", None
     if not os.path.exists(path):
         return de, emin, "no log"
     with open(path) as handle:
@@ -148,13 +149,14 @@ def log_values(path):
                 error = line.strip()[:70]
             words = line.split()
             if words[:1] == ["Step"]:
-                inside = "v_de" in words
+                columns = words if "v_de" in words else None
                 continue
-            if inside and len(words) == 8:
+            if columns and len(words) == len(columns):
                 try:
-                    de, emin = float(words[5]), min(float(words[6]), emin if emin == emin else 0.0)
+                    row = dict(zip(columns, map(float, words)))
                 except ValueError:
-                    pass
+                    continue
+                de, emin = row["v_de"], min(row["c_emin"], emin if emin == emin else 0.0)
     return de, emin, error
 
 

@@ -48,6 +48,10 @@ using dsph::share_of;
 // and stops the pulse problem at 4 and the column at 10; the mass summation turns the pulse
 // problem's 4:1 interface into a source of kinetic energy).
 constexpr double kUnsafeDensityRatio = 2.0;
+// Above this ratio of reference impedances rho0 c0, stress_form product at a bonded interface
+// of dsph or adaptive gets a warning (measured: a mode grows from round-off at steel /
+// aluminium, 2.5, at about c / (25 h); none at copper / steel, 1.02).
+constexpr double kUnsafeImpedanceRatio = 2.0;
 
 // The particle spacing a volume stands for, V^(1/d) (sqrt and cbrt are cheaper than pow).
 double spacing_of(double volume, int dim)
@@ -270,8 +274,8 @@ void PairDSPH::settings(int narg, char **arg)
                dsph::method_name(interface_method));
   // auto: corrected for isph (its gradient's adjoint is the product form, and each atom's
   // work then is its own strain's: no atom's internal energy drifts below its start);
-  // otherwise squared within one material and, between different ones, weighted (two
-  // fluids with dsph or adaptive) or product: init_style.
+  // otherwise squared within one material and, between different ones, the acoustic
+  // interface stress (dsph, adaptive) or product (cspm): init_style.
   corrected_forces = stress_form == StressForm::CORRECTED ||
                      (stress_form == StressForm::AUTO && interface_method == dsph::Method::isph);
   // work_split auto: own away from interfaces and with cspm, half at the interfaces of dsph
@@ -407,9 +411,11 @@ void PairDSPH::init_style()
   // mean of the two stresses pushes the first rows of a bonded interface apart under a
   // common acceleration (a layered column at rest: +0.34 g at a 2:1 jump); the weighted
   // form's density-weighted mean is the stress at the interface point when both sides
-  // accelerate together, and it holds the column.  auto takes it between two fluids (no
-  // strength) for dsph and adaptive; between solids it let a torn tungsten atom stop the 3D
-  // long rod, and cspm's column holds with product.
+  // accelerate together, and it holds the column.  auto with dsph and adaptive weighs each
+  // side as its gradient takes the interface velocity (WEIGHTED_OWN_PAIR, compute_in: the
+  // acoustic interface stress, this weighted one at equal sound speeds): with product a
+  // bonded steel/aluminium interface grows a mode from round-off.  cspm's column holds with
+  // product.
   pair_rules.assign(nmaterials * nmaterials, PairRule{SQUARED_PAIR, false, false});
   for (int a = 0; a < nmaterials; ++a)
     for (int b = 0; b < nmaterials; ++b) {
@@ -418,10 +424,10 @@ void PairDSPH::init_style()
         rule.form = PRODUCT_PAIR;
       else if (a == b)
         rule.form = SQUARED_PAIR;
-      else if (stress_form == StressForm::WEIGHTED ||
-               (stress_form == StressForm::AUTO && interface_method != dsph::Method::cspm &&
-                !materials[a].has_strength() && !materials[b].has_strength()))
+      else if (stress_form == StressForm::WEIGHTED)
         rule.form = WEIGHTED_PAIR;
+      else if (stress_form == StressForm::AUTO && interface_method != dsph::Method::cspm)
+        rule.form = WEIGHTED_OWN_PAIR;
       else if (stress_form == StressForm::AUTO)
         rule.form = PRODUCT_PAIR;
       rule.energy_kept = keeps_atom_energy[a] || keeps_atom_energy[b];
@@ -465,6 +471,27 @@ void PairDSPH::init_style()
                          "interface and can turn it into a source of energy; summation_form "
                          "number (the default) does not",
                          materials[a].name, materials[b].name, ratio, kUnsafeDensityRatio);
+      }
+  }
+
+  const bool interface_velocity_gradient =
+      interface_velocity &&
+      (interface_method == dsph::Method::dsph || interface_method == dsph::Method::adaptive);
+  if (stress_form == StressForm::PRODUCT && interface_velocity_gradient && comm->me == 0) {
+    for (int a = 0; a < nmaterials; ++a)
+      for (int b = a + 1; b < nmaterials; ++b) {
+        if (pair_rules[a * nmaterials + b].contact) continue;
+        const double za = materials[a].rho0 * materials[a].reference_sound_speed();
+        const double zb = materials[b].rho0 * materials[b].reference_sound_speed();
+        const double ratio = std::max(za, zb) / std::min(za, zb);
+        if (!(ratio > kUnsafeImpedanceRatio)) continue;
+        error->warning(FLERR,
+                       "Pair style dsph stress_form product with interface {} and materials {} and "
+                       "{} bonded (reference impedance ratio {:.3g} > {}): a mode grows at such an "
+                       "interface; stress_form auto (the default) weighs the stresses as the "
+                       "interface velocity shares them and does not",
+                       dsph::method_name(interface_method), materials[a].name, materials[b].name,
+                       ratio, kUnsafeImpedanceRatio);
       }
   }
 
@@ -1287,13 +1314,28 @@ template <int D> void PairDSPH::compute_in()
       // where an atom's energy is kept; between two Tait fluids only the sum is, and the
       // plain half split keeps it at less cost.
       const bool draw_held = work_split == WorkSplit::AUTO && rule.energy_kept;
+      // auto between materials with dsph and adaptive: a side whose gradient is its own
+      // material's with the interface velocity takes a foreign neighbour by the interface
+      // velocity's share 2 Z_j / (Z_i + Z_j) (at the interface point half-way), and its stress
+      // acts with that share (the force then is nearly that gradient's adjoint); a side whose
+      // gradient takes every material (CSPM's), or a pair in contact, takes the product form
+      // (docs/choices.md, "A stable bonded interface").
+      const bool impedance_shares = form == WEIGHTED_OWN_PAIR && !contact;
+      const auto share_weight = [&](int side, int other) {
+        if (!impedance_shares || !own_material[side]) return inverse_density[other];
+        return dsph::interface_share(rho[side] * sound_speed[side],
+                                     rho[other] * sound_speed[other]) *
+               inverse_density[other];
+      };
       const double mean_weight = form == WEIGHTED_PAIR ? 2.0 / (rho_i + rho[j]) : 0.0;
-      const double weight_i = form == SQUARED_PAIR   ? inverse_density_i
-                              : form == PRODUCT_PAIR ? inverse_density[j]
-                                                     : mean_weight;
-      const double weight_j = form == SQUARED_PAIR   ? inverse_density[j]
-                              : form == PRODUCT_PAIR ? inverse_density_i
-                                                     : mean_weight;
+      const double weight_i = form == SQUARED_PAIR        ? inverse_density_i
+                              : form == PRODUCT_PAIR      ? inverse_density[j]
+                              : form == WEIGHTED_OWN_PAIR ? share_weight(i, j)
+                                                          : mean_weight;
+      const double weight_j = form == SQUARED_PAIR        ? inverse_density[j]
+                              : form == PRODUCT_PAIR      ? inverse_density_i
+                              : form == WEIGHTED_OWN_PAIR ? share_weight(j, i)
+                                                          : mean_weight;
       VecD force;
       double work_i, work_j;
       double push_i, push_j;    // each side's own stress term along x_ij (contact's split)

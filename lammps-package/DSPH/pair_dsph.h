@@ -88,7 +88,10 @@ class PairDSPH : public Pair {
   StressForm stress_form;
   bool corrected_forces;    // the corrected form, as chosen or by auto
   // The form of one pair's stress term.
-  enum PairForm : char { SQUARED_PAIR, PRODUCT_PAIR, WEIGHTED_PAIR };
+  // WEIGHTED_OWN_PAIR (auto with dsph and adaptive): a side whose gradient is its own
+  // material's weighs its stress by the interface velocity's share 2 Z_j / (Z_i + Z_j), a
+  // side whose gradient takes every material (or a pair in contact) as product.
+  enum PairForm : char { SQUARED_PAIR, PRODUCT_PAIR, WEIGHTED_PAIR, WEIGHTED_OWN_PAIR };
   // What the force pass needs of a pair by its two materials, read once per pair: its form,
   // whether the two touch rather than bond, whether either keeps each atom's energy.
   struct PairRule {
@@ -251,11 +254,13 @@ class PairDSPH : public Pair {
   enum class WorkSplit { HALF, OWN, AUTO, AFFORD };    // in the keyword's order
   WorkSplit work_split;
   bool consistent_split;    // the own split with forces that are not the gradient's adjoint
-  // The correction matrices of the gradients for the forces (corrected) or the own split;
-  // isph's gradient has none (its matrix is I).
+  // The correction matrices of the gradients for the forces (corrected) or the own split,
+  // and with them the ghosts' own-material flags, which auto's weighted form between
+  // materials reads with dsph and adaptive; isph's gradient has none (its matrix is I).
   bool uses_corrections() const
   {
-    return (corrected_forces || consistent_split) && interface_method != dsph::Method::isph;
+    return (corrected_forces || consistent_split || stress_form == StressForm::AUTO) &&
+           interface_method != dsph::Method::isph;
   }
   // work_split afford at dsph's and adaptive's interfaces: cooling limited to what atoms hold.
   bool limits_cooling() const

@@ -782,15 +782,17 @@ double worst_force_at_pressure_equilibrium(const std::string& form)
   return worst;
 }
 
-TEST(PairDsphStressForm, ProductAndWeightedFormsKeepPressureEquilibriumAtJump)
+TEST(PairDsphStressForm, ProductWeightedAndAutoFormsKeepPressureEquilibriumAtJump)
 {
   const double product = worst_force_at_pressure_equilibrium("product");
   const double weighted = worst_force_at_pressure_equilibrium("weighted");
+  const double automatic = worst_force_at_pressure_equilibrium("auto");
   const double squared = worst_force_at_pressure_equilibrium("squared");
-  std::printf("measured: largest force at pressure equilibrium: product %.3g, weighted %.3g, squared %.3g\n", product,
-              weighted, squared);
+  std::printf("measured: largest force at pressure equilibrium: product %.3g, weighted %.3g, auto %.3g, squared %.3g\n",
+              product, weighted, automatic, squared);
   EXPECT_LT(product, 1e-12);
   EXPECT_LT(weighted, 1e-12);
+  EXPECT_LT(automatic, 1e-12);
   EXPECT_GT(squared, 0.05);
 }
 
@@ -801,32 +803,46 @@ double largest_difference(const std::vector<double>& a, const std::vector<double
   return worst;
 }
 
-// auto takes the density-weighted interface stress between two fluids and the product form
-// between solids (docs/choices.md, "The density-weighted interface stress").
-TEST(PairDsphStressForm, AutoWeightsTheStressBetweenFluidsAndNotBetweenSolids)
+// auto with dsph takes between two materials the interface stress of the acoustic Riemann
+// problem, (Z_j sigma_i + Z_i sigma_j) / (Z_i + Z_j), as the interface velocity shares the
+// velocities: the density-weighted stress where the sound speeds are equal, not where they
+// differ; cspm keeps the product form (docs/choices.md, "A stable bonded interface").
+TEST(PairDsphStressForm, AutoTakesTheAcousticInterfaceStressWithDsph)
 {
-  // The forces with stress_form auto, weighted and product, in that order.
-  const auto by_form = [](const std::string& materials, const std::string& state) {
+  // The forces with stress_form auto, weighted and product, in that order (`extra` after
+  // the form: interface cspm).
+  const auto by_form = [](const std::string& materials, const std::string& state, const std::string& extra) {
     std::vector<std::vector<double>> forces;
     for (const char* form : {"auto", "weighted", "product"})
-      forces.push_back(forces_of_two_materials(materials, state, form));
+      forces.push_back(forces_of_two_materials(materials, state, form + extra));
     return forces;
   };
-  const auto fluid = by_form("gas_heavy gas_light",
-                             "mass 1 2.0\nmass 2 1.0\nset type 1 sph/rho 2.0\nset type 2 sph/rho 1.0\n"
-                             "set type 1 sph/e 2.0\nset type 2 sph/e 3.0\n");
+  // Ideal gases: c = sqrt(1.4 * 0.4 e) with e = esph / m the specific energy, equal at
+  // esph 4 and 2 (the pressures 1.6 and 0.8), unequal at esph 2 and 3.
+  const std::string gases = "mass 1 2.0\nmass 2 1.0\nset type 1 sph/rho 2.0\nset type 2 sph/rho 1.0\n";
+  const auto equal_c = by_form("gas_heavy gas_light", gases + "set type 1 sph/e 4.0\nset type 2 sph/e 2.0\n", "");
+  const auto unequal_c = by_form("gas_heavy gas_light", gases + "set type 1 sph/e 2.0\nset type 2 sph/e 3.0\n", "");
+  const auto cspm =
+      by_form("gas_heavy gas_light", gases + "set type 1 sph/e 2.0\nset type 2 sph/e 3.0\n", " interface cspm");
   const auto solid = by_form("hard soft",
                              "mass 1 8.0\nmass 2 11.0\nset type 1 sph/rho 8.1\nset type 2 sph/rho 11.05\n"
-                             "set type 1 sph/e 0.0\nset type 2 sph/e 0.0\n");
+                             "set type 1 sph/e 0.0\nset type 2 sph/e 0.0\n",
+                             "");
   std::printf(
-      "measured: largest force difference, fluids auto - weighted %.3g, auto - product %.3g; solids auto - "
-      "product %.3g, auto - weighted %.3g\n",
-      largest_difference(fluid[0], fluid[1]), largest_difference(fluid[0], fluid[2]),
-      largest_difference(solid[0], solid[2]), largest_difference(solid[0], solid[1]));
-  ASSERT_EQ(fluid[0].size(), 800u);
-  EXPECT_EQ(largest_difference(fluid[0], fluid[1]), 0.0);
-  EXPECT_GT(largest_difference(fluid[0], fluid[2]), 1e-3);
-  EXPECT_EQ(largest_difference(solid[0], solid[2]), 0.0);
+      "measured: largest force difference, gases of equal c auto - weighted %.3g, auto - product %.3g; unequal c "
+      "auto - weighted %.3g, auto - product %.3g; cspm auto - product %.3g; solids auto - product %.3g, auto - "
+      "weighted %.3g\n",
+      largest_difference(equal_c[0], equal_c[1]), largest_difference(equal_c[0], equal_c[2]),
+      largest_difference(unequal_c[0], unequal_c[1]), largest_difference(unequal_c[0], unequal_c[2]),
+      largest_difference(cspm[0], cspm[2]), largest_difference(solid[0], solid[2]),
+      largest_difference(solid[0], solid[1]));
+  ASSERT_EQ(equal_c[0].size(), 800u);
+  EXPECT_LT(largest_difference(equal_c[0], equal_c[1]), 1e-12);
+  EXPECT_GT(largest_difference(equal_c[0], equal_c[2]), 1e-3);
+  EXPECT_GT(largest_difference(unequal_c[0], unequal_c[1]), 1e-3);
+  EXPECT_GT(largest_difference(unequal_c[0], unequal_c[2]), 1e-3);
+  EXPECT_EQ(largest_difference(cspm[0], cspm[2]), 0.0);
+  EXPECT_GT(largest_difference(solid[0], solid[2]), 1e-3);
   EXPECT_GT(largest_difference(solid[0], solid[1]), 1e-3);
 }
 

@@ -173,8 +173,8 @@ struct HeavyFluid {
   double ratio;
 };
 
-WaveRun run_wave(const std::string& mode, const std::string& density = "continuity",
-                 const std::string& extra = "stress_form product", const HeavyFluid& heavy = {"heavy", 4.0})
+WaveRun run_wave(const std::string& mode, const std::string& density = "continuity", const std::string& extra = "",
+                 const HeavyFluid& heavy = {"heavy", 4.0})
 {
   double incident = 0.0;
   WaveRun out{};
@@ -229,10 +229,11 @@ void expect_pulse_as_acoustics_says(const std::string& mode, const std::string& 
 
 }  // namespace
 
+// With the defaults (between the fluids the acoustic interface stress, here the
+// density-weighted one: equal sound speeds).
 TEST(LmpInterfaceDynamics, PulseThroughDensityJumpMatchesAcoustics)
 {
-  for (const char* mode : {"dsph", "adaptive"})
-    expect_pulse_as_acoustics_says(mode, "continuity", "stress_form product");
+  for (const char* mode : {"dsph", "adaptive"}) expect_pulse_as_acoustics_says(mode, "continuity", "");
 }
 
 // Density summation with the defaults, every interface mode: the number-density sum of isph
@@ -283,9 +284,10 @@ TEST(LmpInterfaceDynamics, AdaptiveFollowsBetterFromNoJumpToTenfold)
 // the shock has nothing to dissipate it, and kinetic energy grows out of internal energy
 // where the pairs' work is taken from atoms that hold none.  work_split auto covers what an
 // atom lacks from its neighbours' energy, so the defaults run to the end with the energy
-// conserved; with `work_split own`, which does not, a steel atom's specific internal energy
-// falls below -c0^2 / 2 (the metals' spall strengths bound the tension, so no density goes
-// negative), and the stop names the missing viscosity rather than the time step.
+// conserved; with `work_split own`, which does not, and the product form between the
+// metals, a steel atom's specific internal energy falls below -c0^2 / 2 (the metals' spall
+// strengths bound the tension, so no density goes negative), and the stop names the
+// missing viscosity rather than the time step.
 TEST(LmpInterfaceDynamics, ImpactWithoutViscosityRunsOrStopsNamingIt)
 {
   const std::string dir = dsph_test::work_dir("lmp-interface-dynamics");
@@ -314,7 +316,9 @@ TEST(LmpInterfaceDynamics, ImpactWithoutViscosityRunsOrStopsNamingIt)
   EXPECT_LT(worst, 1e-10);
   EXPECT_GT(emin, -1e-12 * rows.back().esum);
 
-  const auto run = run_3d("no-viscosity-own", "work_split own");
+  // (With the defaults' acoustic interface stress work_split own runs to the end too; with
+  // the product form between the metals it does not.)
+  const auto run = run_3d("no-viscosity-own", "work_split own stress_form product");
   EXPECT_NE(run.status, 0) << run.output;
   const auto at = run.output.find("ERROR: Fix dsph: atom ");
   ASSERT_NE(at, std::string::npos) << run.output;
@@ -328,7 +332,7 @@ TEST(LmpInterfaceDynamics, ImpactWithoutViscosityRunsOrStopsNamingIt)
       << error;
 }
 
-TEST(LmpInterfaceDynamics, SquaredFormAcrossALargeDensityJumpWarns)
+TEST(LmpInterfaceDynamics, UnsafeStressFormsAcrossALargeJumpWarn)
 {
   const std::string root = DSPH_SOURCE_DIR;
   const std::string dir = dsph_test::work_dir("lmp-interface-dynamics/squared-warning");
@@ -347,6 +351,14 @@ TEST(LmpInterfaceDynamics, SquaredFormAcrossALargeDensityJumpWarns)
   EXPECT_NE(squared.find("WARNING: Pair style dsph stress_form squared with materials light and heavy"),
             std::string::npos)
       << squared;
+  // product at dsph's bonded interface (impedance ratio 4): a mode grows; with cspm it does not.
+  const std::string product = set_up("product", "pair_style dsph 2.6 interface dsph stress_form product");
+  EXPECT_NE(product.find("WARNING: Pair style dsph stress_form product with interface dsph and materials light "
+                         "and heavy bonded (reference impedance ratio 4 > 2)"),
+            std::string::npos)
+      << product;
+  const std::string cspm_product = set_up("cspm-product", "pair_style dsph 2.6 interface cspm stress_form product");
+  EXPECT_EQ(cspm_product.find("WARNING: Pair style dsph"), std::string::npos) << cspm_product;
   const std::string quiet = set_up("auto", "pair_style dsph 2.6");
   EXPECT_EQ(quiet.find("WARNING: Pair style dsph"), std::string::npos) << quiet;
   const std::string mass_sum =
@@ -572,4 +584,41 @@ TEST(LmpInterfaceDynamics, TwoRunsEqualOneWithEnergyDependentPressure)
   std::printf("measured: metal pulse, one run against two: largest vx difference %.3g (largest vx %.3g)\n", worst,
               scale);
   EXPECT_LT(worst, 1e-12 * scale);
+}
+
+// A bonded steel/aluminium interface (density ratio 2.9) carries the elastic pulse of
+// examples/wave-interface back and forth for 60 us (the strip is periodic in x, so the pulse
+// crosses the interface and its periodic image twice): with the defaults no mode grows.
+// The plane pulse has no transverse motion, so its largest |v_y| is round-off; with the
+// product form between the two metals a mode grows from it at about c / (25 h) until it
+// spoils the run (docs/choices.md, "A stable bonded interface").
+TEST(LmpInterfaceDynamics, BondedSteelAluminiumCarriesAPulseWithoutGrowingAMode)
+{
+  for (const char* mode : {"dsph", "adaptive"}) {
+    const std::string name = std::string("steel-aluminium-60us-") + mode;
+    const std::string dir = dsph_test::work_dir("lmp-interface-dynamics/" + name);
+    const std::string script = std::string("variable dx string 0.5e-3\nvariable mode string ") + mode +
+                               "\nvariable m1 string steel_4340_epp\nvariable m2 string aluminium_6061_t6_epp\n"
+                               "variable rho1 string 7830.0\nvariable rho2 string 2703.0\n"
+                               "variable t_end string 60.0e-6\nvariable t_kink string 3.878e-6\n"
+                               "variable out string " +
+                               dir + "\n" + dsph_test::include_example("wave-interface/in.wave-metal");
+    const auto run = dsph_test::run_lmp(1, dir, name, script);
+    ASSERT_EQ(run.status, 0) << run.output;
+    // step time ke esum etot de emin interfaces vy_max
+    const auto rows = thermo_table(run.output, "c_vy_max", 9);
+    ASSERT_GT(rows.size(), 10u) << run.output;
+    double vy_max = 0.0, worst_de = 0.0;
+    for (const auto& row : rows) {
+      vy_max = std::max(vy_max, row[8]);
+      worst_de = std::max(worst_de, std::fabs(row[5]));
+    }
+    std::printf(
+        "measured: steel/aluminium pulse, %s, 60 us: largest |v_y| %.3g m/s (pulse 1 m/s), largest energy "
+        "change %.3g, interface atoms %g\n",
+        mode, vy_max, worst_de, rows.back()[7]);
+    EXPECT_LT(vy_max, 1e-8) << mode;
+    EXPECT_LT(worst_de, 1e-10) << mode;
+    EXPECT_GT(rows.back()[7], 0.0) << mode;  // the interface is there (DSPH's terms act)
+  }
 }

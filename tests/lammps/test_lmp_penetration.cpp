@@ -27,9 +27,9 @@ TEST(LmpPenetration, ReducedRodPerforatesTheBondedPlatesAndKeepsEnergy)
     std::string mode, density;
     double residual;
   };
-  const std::vector<Case> cases = {{"dsph", "summation", 579.0},  {"isph", "summation", 530.4},
-                                   {"cspm", "summation", 613.9},  {"adaptive", "summation", 622.3},
-                                   {"dsph", "continuity", 631.0}, {"adaptive", "continuity", 635.1}};
+  const std::vector<Case> cases = {{"dsph", "summation", 618.7},  {"isph", "summation", 530.4},
+                                   {"cspm", "summation", 613.9},  {"adaptive", "summation", 638.3},
+                                   {"dsph", "continuity", 659.7}, {"adaptive", "continuity", 648.5}};
   for (const auto& c : cases) {
     const std::string name = c.mode + "-" + c.density;
     const auto n =
@@ -51,8 +51,9 @@ TEST(LmpPenetration, ReducedRodPerforatesTheBondedPlatesAndKeepsEnergy)
 }
 
 // Without spall strengths (metals.dsph with its spall_strength lines taken out) dsph
-// continuity stops at the stable step and with artificial viscosity (step 461: a steel
-// atom compressed past its Mie-Grueneisen Hugoniot limit): the error names the spall
+// continuity with the defaults runs to the end with the energy kept; with the product form
+// between the metals it stops at the stable step and with artificial viscosity (an
+// aluminium atom's energy below -c0^2 / 2 at step 734), and the error names the spall
 // strength.
 TEST(LmpPenetration, TornSolidWithoutSpallStrengthStopsNamingIt)
 {
@@ -65,11 +66,22 @@ TEST(LmpPenetration, TornSolidWithoutSpallStrengthStopsNamingIt)
     while (std::getline(in, line))
       if (line.rfind("  spall_strength", 0) != 0) out << line << "\n";
   }
-  const std::string script =
-      "variable density string continuity\nvariable dx string 0.5e-3\n"
-      "variable t_end string 40e-6\nvariable out string " +
-      dir + "\n" + dsph_test::include_example("penetration/in.penetration-2d", dir);
-  const auto run = dsph_test::run_lmp(2, dir, "penetration", script);
+  const auto script = [&](const std::string& extra) {
+    return "variable density string continuity\nvariable dx string 0.5e-3\n"
+           "variable t_end string 40e-6\nvariable extra string \"viscosity 1.0 1.0 artificial_stress 0.3 " +
+           extra + "\"\nvariable out string " + dir + "\n" +
+           dsph_test::include_example("penetration/in.penetration-2d", dir);
+  };
+  const auto defaults = dsph_test::run_lmp(2, dir, "penetration-defaults", script(""));
+  ASSERT_EQ(defaults.status, 0) << defaults.output;
+  const auto n = dsph_test::closing_numbers(defaults.output, "penetration");
+  ASSERT_TRUE(n.count("time")) << defaults.output;
+  std::printf("measured: without spall strengths, defaults: t = %.3g s, energy change %.3g, rod %.4g m/s\n",
+              n.at("time"), n.at("energy_change"), n.at("rod_velocity"));
+  EXPECT_GE(n.at("time"), 40e-6);
+  EXPECT_LT(std::fabs(n.at("energy_change")), 1e-10);
+
+  const auto run = dsph_test::run_lmp(2, dir, "penetration", script("stress_form product"));
   EXPECT_NE(run.status, 0) << run.output;
   const auto at = run.output.find("ERROR");
   ASSERT_NE(at, std::string::npos) << run.output;
@@ -86,7 +98,7 @@ TEST(LmpPenetration, TornSolidWithoutSpallStrengthStopsNamingIt)
 TEST(LmpPenetration, Reduced3dRodThroughTheBondedPlatesInEveryMode)
 {
   const std::map<std::string, double> residual = {
-      {"dsph", 400.5}, {"adaptive", 395.4}, {"isph", 370.5}, {"cspm", 406.9}};
+      {"dsph", 418.5}, {"adaptive", 417.1}, {"isph", 370.5}, {"cspm", 406.9}};
   for (const auto& [mode, expected] : residual) {
     const auto n = dsph_test::run_penetration(
         "in.penetration-3d", "lmp-penetration/3d-" + mode, "penetration 3D (1 mm), " + mode,

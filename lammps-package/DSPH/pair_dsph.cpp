@@ -274,8 +274,9 @@ void PairDSPH::settings(int narg, char **arg)
                dsph::method_name(interface_method));
   // auto: corrected for isph (its gradient's adjoint is the product form, and each atom's
   // work then is its own strain's: no atom's internal energy drifts below its start);
-  // otherwise squared within one material and, between different ones, the acoustic
-  // interface stress (dsph, adaptive) or product (cspm): init_style.
+  // otherwise squared within one material and, between different ones, with dsph and
+  // adaptive the density-weighted stress between fluids and the acoustic interface stress
+  // between solids, product with cspm: init_style.
   corrected_forces = stress_form == StressForm::CORRECTED ||
                      (stress_form == StressForm::AUTO && interface_method == dsph::Method::isph);
   // work_split auto: own away from interfaces and with cspm, half at the interfaces of dsph
@@ -411,10 +412,11 @@ void PairDSPH::init_style()
   // mean of the two stresses pushes the first rows of a bonded interface apart under a
   // common acceleration (a layered column at rest: +0.34 g at a 2:1 jump); the weighted
   // form's density-weighted mean is the stress at the interface point when both sides
-  // accelerate together, and it holds the column.  auto with dsph and adaptive weighs each
+  // accelerate together, and it holds the column.  auto takes it between two fluids (no
+  // strength) for dsph and adaptive.  Between solids auto with dsph and adaptive weighs each
   // side as its gradient takes the interface velocity (WEIGHTED_OWN_PAIR, compute_in: the
-  // acoustic interface stress, this weighted one at equal sound speeds): with product a
-  // bonded steel/aluminium interface grows a mode from round-off.  cspm's column holds with
+  // acoustic interface stress): with product a bonded steel/aluminium interface grows a mode
+  // from round-off, and with weighted adaptive's copper/steel one.  cspm's column holds with
   // product.
   pair_rules.assign(nmaterials * nmaterials, PairRule{SQUARED_PAIR, false, false});
   for (int a = 0; a < nmaterials; ++a)
@@ -424,7 +426,9 @@ void PairDSPH::init_style()
         rule.form = PRODUCT_PAIR;
       else if (a == b)
         rule.form = SQUARED_PAIR;
-      else if (stress_form == StressForm::WEIGHTED)
+      else if (stress_form == StressForm::WEIGHTED ||
+               (stress_form == StressForm::AUTO && interface_method != dsph::Method::cspm &&
+                !materials[a].has_strength() && !materials[b].has_strength()))
         rule.form = WEIGHTED_PAIR;
       else if (stress_form == StressForm::AUTO && interface_method != dsph::Method::cspm)
         rule.form = WEIGHTED_OWN_PAIR;
@@ -1314,7 +1318,7 @@ template <int D> void PairDSPH::compute_in()
       // where an atom's energy is kept; between two Tait fluids only the sum is, and the
       // plain half split keeps it at less cost.
       const bool draw_held = work_split == WorkSplit::AUTO && rule.energy_kept;
-      // auto between materials with dsph and adaptive: a side whose gradient is its own
+      // auto between solids with dsph and adaptive: a side whose gradient is its own
       // material's with the interface velocity takes a foreign neighbour by the interface
       // velocity's share 2 Z_j / (Z_i + Z_j) (at the interface point half-way), and its stress
       // acts with that share (the force then is nearly that gradient's adjoint); a side whose

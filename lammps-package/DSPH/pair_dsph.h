@@ -88,7 +88,7 @@ class PairDSPH : public Pair {
   StressForm stress_form;
   bool corrected_forces;    // the corrected form, as chosen or by auto
   // The form of one pair's stress term.
-  // WEIGHTED_OWN_PAIR (auto with dsph and adaptive): a side whose gradient is its own
+  // WEIGHTED_OWN_PAIR (auto with dsph and adaptive between solids): a side whose gradient is its own
   // material's weighs its stress by the interface velocity's share 2 Z_j / (Z_i + Z_j), a
   // side whose gradient takes every material (or a pair in contact) as product.
   enum PairForm : char { SQUARED_PAIR, PRODUCT_PAIR, WEIGHTED_PAIR, WEIGHTED_OWN_PAIR };
@@ -255,8 +255,8 @@ class PairDSPH : public Pair {
   WorkSplit work_split;
   bool consistent_split;    // the own split with forces that are not the gradient's adjoint
   // The correction matrices of the gradients for the forces (corrected) or the own split,
-  // and with them the ghosts' own-material flags, which auto's weighted form between
-  // materials reads with dsph and adaptive; isph's gradient has none (its matrix is I).
+  // and with them the ghosts' own-material flags, which auto's acoustic interface stress
+  // between solids reads with dsph and adaptive; isph's gradient has none (its matrix is I).
   bool uses_corrections() const
   {
     return (corrected_forces || consistent_split || stress_form == StressForm::AUTO) &&

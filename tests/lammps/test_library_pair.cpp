@@ -803,11 +803,11 @@ double largest_difference(const std::vector<double>& a, const std::vector<double
   return worst;
 }
 
-// auto with dsph takes between two materials the interface stress of the acoustic Riemann
-// problem, (Z_j sigma_i + Z_i sigma_j) / (Z_i + Z_j), as the interface velocity shares the
-// velocities: the density-weighted stress where the sound speeds are equal, not where they
-// differ; cspm keeps the product form (docs/choices.md, "A stable bonded interface").
-TEST(PairDsphStressForm, AutoTakesTheAcousticInterfaceStressWithDsph)
+// auto with dsph takes the density-weighted interface stress between two fluids and,
+// between solids, the interface stress of the acoustic Riemann problem, (Z_j sigma_i + Z_i
+// sigma_j) / (Z_i + Z_j), as the interface velocity shares the velocities; cspm keeps the
+// product form (docs/choices.md, "A stable bonded interface").
+TEST(PairDsphStressForm, AutoWeighsFluidsByDensityAndSolidsByImpedance)
 {
   // The forces with stress_form auto, weighted and product, in that order (`extra` after
   // the form: interface cspm).
@@ -817,33 +817,30 @@ TEST(PairDsphStressForm, AutoTakesTheAcousticInterfaceStressWithDsph)
       forces.push_back(forces_of_two_materials(materials, state, form + extra));
     return forces;
   };
-  // Ideal gases: c = sqrt(1.4 * 0.4 e) with e = esph / m the specific energy, equal at
-  // esph 4 and 2 (the pressures 1.6 and 0.8), unequal at esph 2 and 3.
-  const std::string gases = "mass 1 2.0\nmass 2 1.0\nset type 1 sph/rho 2.0\nset type 2 sph/rho 1.0\n";
-  const auto equal_c = by_form("gas_heavy gas_light", gases + "set type 1 sph/e 4.0\nset type 2 sph/e 2.0\n", "");
-  const auto unequal_c = by_form("gas_heavy gas_light", gases + "set type 1 sph/e 2.0\nset type 2 sph/e 3.0\n", "");
-  const auto cspm =
-      by_form("gas_heavy gas_light", gases + "set type 1 sph/e 2.0\nset type 2 sph/e 3.0\n", " interface cspm");
-  const auto solid = by_form("hard soft",
-                             "mass 1 8.0\nmass 2 11.0\nset type 1 sph/rho 8.1\nset type 2 sph/rho 11.05\n"
-                             "set type 1 sph/e 0.0\nset type 2 sph/e 0.0\n",
-                             "");
+  // Ideal gases of unequal sound speeds (c = sqrt(1.4 * 0.4 e), e = esph / m: 1 and 3).
+  const std::string gases =
+      "mass 1 2.0\nmass 2 1.0\nset type 1 sph/rho 2.0\nset type 2 sph/rho 1.0\n"
+      "set type 1 sph/e 2.0\nset type 2 sph/e 3.0\n";
+  const auto fluid = by_form("gas_heavy gas_light", gases, "");
+  const auto cspm = by_form("gas_heavy gas_light", gases, " interface cspm");
+  const std::string solids =
+      "mass 1 8.0\nmass 2 11.0\nset type 1 sph/rho 8.1\nset type 2 sph/rho 11.05\n"
+      "set type 1 sph/e 0.0\nset type 2 sph/e 0.0\n";
+  const auto solid = by_form("hard soft", solids, "");
+  const auto solid_cspm = by_form("hard soft", solids, " interface cspm");
   std::printf(
-      "measured: largest force difference, gases of equal c auto - weighted %.3g, auto - product %.3g; unequal c "
-      "auto - weighted %.3g, auto - product %.3g; cspm auto - product %.3g; solids auto - product %.3g, auto - "
-      "weighted %.3g\n",
-      largest_difference(equal_c[0], equal_c[1]), largest_difference(equal_c[0], equal_c[2]),
-      largest_difference(unequal_c[0], unequal_c[1]), largest_difference(unequal_c[0], unequal_c[2]),
+      "measured: largest force difference, fluids auto - weighted %.3g, auto - product %.3g; cspm auto - product "
+      "%.3g; solids auto - product %.3g, auto - weighted %.3g, cspm auto - product %.3g\n",
+      largest_difference(fluid[0], fluid[1]), largest_difference(fluid[0], fluid[2]),
       largest_difference(cspm[0], cspm[2]), largest_difference(solid[0], solid[2]),
-      largest_difference(solid[0], solid[1]));
-  ASSERT_EQ(equal_c[0].size(), 800u);
-  EXPECT_LT(largest_difference(equal_c[0], equal_c[1]), 1e-12);
-  EXPECT_GT(largest_difference(equal_c[0], equal_c[2]), 1e-3);
-  EXPECT_GT(largest_difference(unequal_c[0], unequal_c[1]), 1e-3);
-  EXPECT_GT(largest_difference(unequal_c[0], unequal_c[2]), 1e-3);
+      largest_difference(solid[0], solid[1]), largest_difference(solid_cspm[0], solid_cspm[2]));
+  ASSERT_EQ(fluid[0].size(), 800u);
+  EXPECT_EQ(largest_difference(fluid[0], fluid[1]), 0.0);
+  EXPECT_GT(largest_difference(fluid[0], fluid[2]), 1e-3);
   EXPECT_EQ(largest_difference(cspm[0], cspm[2]), 0.0);
   EXPECT_GT(largest_difference(solid[0], solid[2]), 1e-3);
   EXPECT_GT(largest_difference(solid[0], solid[1]), 1e-3);
+  EXPECT_EQ(largest_difference(solid_cspm[0], solid_cspm[2]), 0.0);
 }
 
 TEST(PairDsphStressForm, ProductFormConservesMomentum)

@@ -455,6 +455,13 @@ void PairDSPH::init_style()
                  names.first, names.second);
     pair_rules[a * nmaterials + b].contact = pair_rules[b * nmaterials + a].contact = true;
   }
+  // In contact the interface velocity keeps only the normal gap (add_interface_velocity), so
+  // the impedance shares are not the gradient's weights there: such pairs take product.
+  impedance_share_pairs = false;
+  for (PairRule &rule : pair_rules) {
+    if (rule.form == WEIGHTED_OWN_PAIR && rule.contact) rule.form = PRODUCT_PAIR;
+    impedance_share_pairs = impedance_share_pairs || rule.form == WEIGHTED_OWN_PAIR;
+  }
   const bool mass_summation = summation && sums_stock_masses();
   if ((stress_form == StressForm::SQUARED || mass_summation) && comm->me == 0) {
     for (std::size_t a = 0; a < materials.size(); ++a)
@@ -1322,11 +1329,10 @@ template <int D> void PairDSPH::compute_in()
       // material's with the interface velocity takes a foreign neighbour by the interface
       // velocity's share 2 Z_j / (Z_i + Z_j) (at the interface point half-way), and its stress
       // acts with that share (the force then is nearly that gradient's adjoint); a side whose
-      // gradient takes every material (CSPM's), or a pair in contact, takes the product form
-      // (docs/choices.md, "A stable bonded interface").
-      const bool impedance_shares = form == WEIGHTED_OWN_PAIR && !contact;
+      // gradient takes every material (CSPM's) takes the product form, as do pairs in contact
+      // (init_style; docs/choices.md, "A stable bonded interface").
       const auto share_weight = [&](int side, int other) {
-        if (!impedance_shares || !own_material[side]) return inverse_density[other];
+        if (!own_material[side]) return inverse_density[other];
         return dsph::interface_share(rho[side] * sound_speed[side],
                                      rho[other] * sound_speed[other]) *
                inverse_density[other];

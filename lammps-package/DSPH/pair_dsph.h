@@ -90,7 +90,7 @@ class PairDSPH : public Pair {
   // The form of one pair's stress term.
   // WEIGHTED_OWN_PAIR (auto with dsph and adaptive between solids): a side whose gradient is its own
   // material's weighs its stress by the interface velocity's share 2 Z_j / (Z_i + Z_j), a
-  // side whose gradient takes every material (or a pair in contact) as product.
+  // side whose gradient takes every material as product (pairs in contact are PRODUCT_PAIR).
   enum PairForm : char { SQUARED_PAIR, PRODUCT_PAIR, WEIGHTED_PAIR, WEIGHTED_OWN_PAIR };
   // What the force pass needs of a pair by its two materials, read once per pair: its form,
   // whether the two touch rather than bond, whether either keeps each atom's energy.
@@ -259,9 +259,10 @@ class PairDSPH : public Pair {
   // between solids reads with dsph and adaptive; isph's gradient has none (its matrix is I).
   bool uses_corrections() const
   {
-    return (corrected_forces || consistent_split || stress_form == StressForm::AUTO) &&
+    return (corrected_forces || consistent_split || impedance_share_pairs) &&
            interface_method != dsph::Method::isph;
   }
+  bool impedance_share_pairs = false;    // a pair rule is WEIGHTED_OWN_PAIR (init_style)
   // work_split afford at dsph's and adaptive's interfaces: cooling limited to what atoms hold.
   bool limits_cooling() const
   {

@@ -99,4 +99,94 @@ Eigen::Matrix<double, D, 1> interface_gap(const InterfaceSide<D>& i, const Inter
   return interface_gap_weight(i.impedance, j.impedance, i.distance, j.distance) * (vj - vi);
 }
 
+// The acoustic Riemann problem between two elastic solids has, besides the impedance-
+// weighted mean of their stresses (interface_share), a traction from the jump of their
+// velocities at the interface: Z_n Z_n' / (Z_n + Z_n') times the normal jump (Z_n = rho c,
+// the longitudinal impedance) and Z_s Z_s' / (Z_s + Z_s') times the tangential one
+// (Z_s = sqrt(rho G), the shear impedance).  It resists the two materials closing in,
+// opening up or sliding at the interface point and turns the work into heat.  pair dsph adds
+// it between bonded solids (interface_dissipation): without it DSPH's bonded interface pumps
+// internal energy into noise (docs/choices.md, "Interface dissipation").
+//
+// Which jump: the two sides' velocities extrapolated to the interface point (interface_gap's
+// v_i^L and v_j^R), which agree on fields linear up to the interface, so that a smooth wave
+// crosses it undamped.  The force pass applies it as factors on the plain velocity difference
+// v_i - v_j of the pair, one for its normal and one for its tangential part, each the
+// extrapolated jump's projection on the plain one, clipped to [0, 1] (a minmod): the traction
+// then never does work with the two atoms' relative motion, it only heats.
+struct InterfaceLimiters {
+  double normal = 0.0;
+  double tangential = 0.0;
+};
+
+inline double clipped_ratio(double numerator, double denominator)
+{
+  if (!(denominator > 0.0)) return 0.0;
+  return std::fmin(1.0, std::fmax(0.0, numerator / denominator));
+}
+
+// xij = x_i - x_j.
+template <int D>
+InterfaceLimiters interface_limiters(const InterfaceSide<D>& i, const InterfaceSide<D>& j,
+                                     const Eigen::Matrix<double, D, 1>& xij)
+{
+  using Vec = Eigen::Matrix<double, D, 1>;
+  const double rsq = xij.squaredNorm();
+  if (!(rsq > 0.0)) return {};
+  const double theta_i = interface_fraction(i.distance, j.distance);
+  const Vec extrapolated =
+      (i.velocity - theta_i * (i.gradient * xij)) - (j.velocity + (1.0 - theta_i) * (j.gradient * xij));
+  const Vec plain = i.velocity - j.velocity;
+  const double plain_normal = plain.dot(xij), extrapolated_normal = extrapolated.dot(xij);
+  const Vec plain_tangential = plain - (plain_normal / rsq) * xij;
+  const Vec extrapolated_tangential = extrapolated - (extrapolated_normal / rsq) * xij;
+  InterfaceLimiters limiters;
+  limiters.normal = clipped_ratio(extrapolated_normal * plain_normal, plain_normal * plain_normal);
+  limiters.tangential = clipped_ratio(extrapolated_tangential.dot(plain_tangential), plain_tangential.squaredNorm());
+  return limiters;
+}
+
+// The impedance of a series pair, Z Z' / (Z + Z'); zero when both are.
+inline double series_impedance(double z_i, double z_j)
+{
+  const double sum = z_i + z_j;
+  return sum > 0.0 ? z_i * z_j / sum : 0.0;
+}
+
+// The normal velocity term of the interface traction as a viscosity of the pair (Pi, whose
+// force on i is -m_i m_j (dW/dr / r) Pi x_ij, as Monaghan's):
+//   Pi_n = -2 beta Z_n phi_n (v_ij . x_ij) / (|x_ij| rho_i rho_j),
+// Z_n the series impedance of the longitudinal ones, phi_n the normal limiter, beta the
+// keyword's factor (1: the Riemann problem's own); > 0 while the pair closes in.
+inline double interface_normal_viscosity(double beta, double normal_impedance, double limiter, double vij_dot_xij,
+                                         double r, double rho_i, double rho_j)
+{
+  if (!(r > 0.0)) return 0.0;
+  return -2.0 * beta * normal_impedance * limiter * vij_dot_xij / (r * rho_i * rho_j);
+}
+
+// The pair's viscosity with both: an artificial viscosity (Monaghan's, >= 0, closing in only)
+// and the traction's normal term model the same dissipation of a compression, so a closing
+// pair takes the larger of the two, not their sum; an opening one the traction's (< 0).
+inline double combined_normal_viscosity(double artificial, double interface)
+{
+  return interface > 0.0 ? std::fmax(artificial, interface) : artificial + interface;
+}
+
+// The tangential velocity term of the interface traction as a pair term T, the force on i
+// being m_i m_j (dW/dr / r) T (as the stress terms sigma / (rho_i rho_j) x_ij):
+//   T = 2 beta Z_s phi_t |x_ij| (v_ij - (v_ij . e) e) / (rho_i rho_j),   e = x_ij / |x_ij|,
+// Z_s the series impedance of the shear ones, phi_t the tangential limiter.  Since
+// dW/dr < 0 the force opposes the sliding, and its work on the pair is never positive.
+template <int D>
+Eigen::Matrix<double, D, 1> interface_shear_term(double beta, double shear_impedance, double limiter,
+                                                 const Eigen::Matrix<double, D, 1>& vij,
+                                                 const Eigen::Matrix<double, D, 1>& xij, double rho_i, double rho_j)
+{
+  const double rsq = xij.squaredNorm();
+  if (!(rsq > 0.0)) return Eigen::Matrix<double, D, 1>::Zero();
+  const Eigen::Matrix<double, D, 1> sliding = vij - (vij.dot(xij) / rsq) * xij;
+  return (2.0 * beta * shear_impedance * limiter * std::sqrt(rsq) / (rho_i * rho_j)) * sliding;
+}
+
 }  // namespace dsph

@@ -22,6 +22,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -139,10 +140,19 @@ void FixDSPH::setup_pre_force(int /*vflag*/)
   double **v = atom->v;
   double **vest = atom->vest;
   double *esph = atom->esph;
-  for (int i = 0; i < atom->nlocal; ++i) {
+  // A continued atom keeps the strain rate and spin the last forces' step took (the interface
+  // traction of pair dsph reads them; the set-up pass below would take them from the end of
+  // step velocities), so that the set-up forces are the last ones.
+  const int nlocal = atom->nlocal;
+  std::vector<double> kept_gradient(static_cast<std::size_t>(nlocal) * 10, 0.0);
+  for (int i = 0; i < nlocal; ++i) {
     double *end = private_state[i];
     const bool continued =
         end[3] == 1.0 && end[0] == v[i][0] && end[1] == v[i][1] && end[2] == v[i][2];
+    double *kept = &kept_gradient[10 * i];
+    kept[0] = continued ? 1.0 : 0.0;
+    for (int c = 0; c < 6; ++c) kept[1 + c] = state[i][STRAIN_RATE + c];
+    for (int c = 0; c < 3; ++c) kept[7 + c] = state[i][SPIN + c];
     if (!continued) {
       for (int a = 0; a < 3; ++a) vest[i][a] = v[i][a];
       end[PENDING_ENERGY] = 0.0;
@@ -156,6 +166,12 @@ void FixDSPH::setup_pre_force(int /*vflag*/)
   // interface flags (outputs; the state advances only in pre_force).
   pair->sum_density();
   pair->compute_velocity_gradient(strain_rate_output);
+  for (int i = 0; i < nlocal; ++i) {
+    const double *kept = &kept_gradient[10 * i];
+    if (kept[0] == 0.0) continue;
+    for (int c = 0; c < 6; ++c) state[i][STRAIN_RATE + c] = kept[1 + c];
+    for (int c = 0; c < 3; ++c) state[i][SPIN + c] = kept[7 + c];
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -344,10 +360,11 @@ void FixDSPH::pre_force(int /*vflag*/)
     if (material.has_strength() || material.strength.viscosity > 0.0) {
       Eigen::Matrix3d deviatoric = dsph::symmetric_from_voigt(s + STRESS);
       const double temperature = dsph::temperature_from_energy(material, specific_energy);
-      dsph::update_deviatoric_stress(
+      const dsph::StressUpdate update = dsph::update_deviatoric_stress(
           material, deviatoric, dsph::symmetric_from_voigt(s + STRAIN_RATE),
           dsph::skew_from_components(s + SPIN), dt, s[PLASTIC_STRAIN], temperature);
       dsph::symmetric_to_voigt(deviatoric, s + STRESS);
+      private_state[i][YIELDED] = update.yielded ? 1.0 : 0.0;
     }
     rho[i] += dt * drho[i];    // drho = 0 with density summation
     if ((!(rho[i] > 0.0) || !std::isfinite(rho[i]) || !std::isfinite(esph[i])) && failure.empty())

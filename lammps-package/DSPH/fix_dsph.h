@@ -36,8 +36,9 @@ class FixDSPH : public Fix {
   // The private per-atom part: the velocity at the end of the last step (0-2) and whether it
   // is set (3), to tell a continued run (keep vest) from changed velocities (vest = v); the
   // energy final_integrate added after the last forces (half a step of their work); and
-  // the density summation's calibration (0 until the atom's first summation).
-  enum { PENDING_ENERGY = 4, DENSITY_CALIBRATION = 5, NPRIVATE = 6 };
+  // the density summation's calibration (0 until the atom's first summation); 1 where the
+  // last stress update yielded (pair dsph's interface traction: no shear impedance there).
+  enum { PENDING_ENERGY = 4, DENSITY_CALIBRATION = 5, YIELDED = 6, NPRIVATE = 7 };
 
   FixDSPH(class LAMMPS *, int, char **);
   ~FixDSPH() override;
@@ -54,6 +55,7 @@ class FixDSPH : public Fix {
 
   double memory_usage() override;
   double &density_calibration(int i) { return private_state[i][DENSITY_CALIBRATION]; }
+  double &yielded(int i) { return private_state[i][YIELDED]; }    // ghosts: pair dsph sends it
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
   void set_arrays(int) override;

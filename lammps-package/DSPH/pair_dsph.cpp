@@ -85,8 +85,9 @@ PairDSPH::PairDSPH(LAMMPS *lmp) :
   // Pairs with ghosts are evaluated on both ranks (newton off, build_pair_terms) and ghosts get
   // no forces: the virial is tallied per pair, not by fdotr.
   no_virial_fdotr_compute = 1;
-  // The largest stage: the two correction matrices and the own-material flag.
-  comm_forward = 19;
+  // The largest stage: the state with the viscosity switch's factor and the interface
+  // traction's inputs (21; the two correction matrices and the flags take 19).
+  comm_forward = 21;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -107,6 +108,7 @@ PairDSPH::~PairDSPH()
      [interface_velocity yes|no] [density_rate own|all] [contact yes|no|MAT1 MAT2]
      [summation_calibration yes|no|auto]
      [summation_form number|mass] [work_split half|own|auto|afford]
+     [interface_dissipation beta]
 ------------------------------------------------------------------------- */
 
 void PairDSPH::settings(int narg, char **arg)
@@ -128,6 +130,8 @@ void PairDSPH::settings(int narg, char **arg)
   work_split = WorkSplit::AUTO;
   viscosity_alpha = viscosity_beta = 0.0;
   viscosity_switch = false;
+  interface_dissipation = 1.0;
+  dissipation_given = false;
   artificial_stress_epsilon = xsph_epsilon = 0.0;
 
   jump_threshold = dsph::kDefaultJumpThreshold;
@@ -231,6 +235,11 @@ void PairDSPH::settings(int narg, char **arg)
       viscosity_alpha = non_negative(iarg + 1, "viscosity alpha");
       viscosity_beta = non_negative(iarg + 2, "viscosity beta");
       iarg += 3;
+    } else if (keyword == "interface_dissipation") {
+      need(1);
+      interface_dissipation = non_negative(iarg + 1, "interface_dissipation factor");
+      dissipation_given = true;
+      iarg += 2;
     } else if (keyword == "viscosity_switch") {
       need(1);
       viscosity_switch = choice_of(iarg + 1, {"none", "balsara"}) == 1;
@@ -251,7 +260,7 @@ void PairDSPH::settings(int narg, char **arg)
                  "Unknown pair style dsph keyword {} (allowed: interface, jump_threshold, "
                  "interface_velocity, density_rate, contact, density, summation_calibration, "
                  "summation_form, stress_form, work_split, viscosity, viscosity_switch, "
-                 "artificial_stress, xsph)",
+                 "interface_dissipation, artificial_stress, xsph)",
                  keyword);
     }
   }
@@ -418,7 +427,7 @@ void PairDSPH::init_style()
   // acoustic interface stress): with product a bonded steel/aluminium interface grows a mode
   // from round-off, and with weighted adaptive's copper/steel one.  cspm's column holds with
   // product.
-  pair_rules.assign(nmaterials * nmaterials, PairRule{SQUARED_PAIR, false, false});
+  pair_rules.assign(nmaterials * nmaterials, PairRule{SQUARED_PAIR, false, false, false});
   for (int a = 0; a < nmaterials; ++a)
     for (int b = 0; b < nmaterials; ++b) {
       PairRule &rule = pair_rules[a * nmaterials + b];
@@ -457,11 +466,24 @@ void PairDSPH::init_style()
   }
   // In contact the interface velocity keeps only the normal gap (add_interface_velocity), so
   // the impedance shares are not the gradient's weights there: such pairs take product.
-  impedance_share_pairs = false;
+  // The acoustic interface traction's velocity terms go with it where the gradients see the
+  // interface velocity (dsph and adaptive; isph has no interface point).
+  impedance_share_pairs = dissipation_pairs = false;
+  const bool riemann_interface =
+      interface_velocity && interface_dissipation > 0.0 &&
+      (interface_method == dsph::Method::dsph || interface_method == dsph::Method::adaptive);
   for (PairRule &rule : pair_rules) {
     if (rule.form == WEIGHTED_OWN_PAIR && rule.contact) rule.form = PRODUCT_PAIR;
     impedance_share_pairs = impedance_share_pairs || rule.form == WEIGHTED_OWN_PAIR;
+    rule.dissipates = riemann_interface && rule.form == WEIGHTED_OWN_PAIR;
+    dissipation_pairs = dissipation_pairs || rule.dissipates;
   }
+  if (dissipation_given && interface_dissipation > 0.0 && !dissipation_pairs && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style dsph interface_dissipation {} has no effect here: it acts between "
+                   "bonded materials with strength, with interface dsph or adaptive, "
+                   "interface_velocity yes and stress_form auto",
+                   interface_dissipation);
   const bool mass_summation = summation && sums_stock_masses();
   if ((stress_form == StressForm::SQUARED || mass_summation) && comm->me == 0) {
     for (std::size_t a = 0; a < materials.size(); ++a)
@@ -767,6 +789,7 @@ template <class Visit> void PairDSPH::build_pair_terms(Visit &&visit)
   pair_count = count;
   pair_terms_current = true;
   pair_terms_step = update->ntimestep;
+  interface_points_current = false;    // until the gradient pass finds them for these pairs
   gradient_moments_step = -1;
 }
 
@@ -1254,6 +1277,11 @@ template <int D> void PairDSPH::compute_in()
   // Every side acts through grad W itself unless the forces are corrected by a matrix
   // (isph's is I): decided once, so that the common pair takes no call per side.
   const bool plain_sides = !corrected_forces || interface_method == dsph::Method::isph;
+  // The interface traction needs this step's interface points (the gradient pass before the
+  // forces finds them; a force evaluation without one takes none).
+  const bool traction_current = dissipation_pairs && interface_points_current && pair_terms_fresh();
+  if (traction_current) find_interface_limiters<D>();
+  std::size_t next_limited = 0;    // the pairs come in order; so do interface_limited's
   for (int i = 0; i < nlocal; ++i) {
     double *xsph_i = fix->state[i] + FixDSPH::XSPH;
     xsph_i[0] = xsph_i[1] = xsph_i[2] = 0.0;
@@ -1309,7 +1337,7 @@ template <int D> void PairDSPH::compute_in()
           viscosity_switch
               ? viscosity_alpha * dsph::balsara_pair_factor(shock_factor[i], shock_factor[j])
               : viscosity_alpha;
-      const double viscosity =
+      const double artificial_viscosity =
           dsph::monaghan_viscosity(alpha, viscosity_beta, cutoff, vij.dot(xij), xij.squaredNorm(),
                                    0.5 * (sound_speed_i + sound_speed[j]), 0.5 * (rho_i + rho[j]));
       // The force and the work rates of the two atoms (together minus the force's work, so
@@ -1325,6 +1353,33 @@ template <int D> void PairDSPH::compute_in()
       // where an atom's energy is kept; between two Tait fluids only the sum is, and the
       // plain half split keeps it at less cost.
       const bool draw_held = work_split == WorkSplit::AUTO && rule.energy_kept;
+      // Between bonded solids the acoustic interface traction's velocity terms (they only
+      // heat, half and half as the viscosity): the normal one merged with the viscosity, the
+      // tangential one where neither side yields (a yielding side has no elastic shear
+      // stiffness to resist the sliding with).
+      double viscosity = artificial_viscosity;
+      VecD sliding_term = VecD::Zero();
+      if (rule.dissipates && traction_current) {
+        while (next_limited < interface_limited.size() && interface_limited[next_limited].p < p)
+          ++next_limited;
+        if (next_limited < interface_limited.size() && interface_limited[next_limited].p == p) {
+          const dsph::InterfaceLimiters &limiters = interface_limited[next_limited].limiters;
+          viscosity = dsph::combined_normal_viscosity(
+              artificial_viscosity,
+              dsph::interface_normal_viscosity(
+                  interface_dissipation,
+                  dsph::series_impedance(rho_i * sound_speed_i, rho[j] * sound_speed[j]),
+                  limiters.normal, vij.dot(xij), xij.norm(), rho_i, rho[j]));
+          const auto shear_impedance_of = [&](int k) {
+            if (fix->yielded(k) != 0.0) return 0.0;
+            return std::sqrt(rho[k] * materials[material[k]].strength.shear_modulus);
+          };
+          sliding_term = dsph::interface_shear_term<D>(
+              interface_dissipation,
+              dsph::series_impedance(shear_impedance_of(i), shear_impedance_of(j)),
+              limiters.tangential, vij, xij, rho_i, rho[j]);
+        }
+      }
       // auto between solids with dsph and adaptive: a side whose gradient is its own
       // material's with the interface velocity takes a foreign neighbour by the interface
       // velocity's share 2 Z_j / (Z_i + Z_j) (at the interface point half-way), and its stress
@@ -1356,8 +1411,9 @@ template <int D> void PairDSPH::compute_in()
         // as the tensor path below, without the d x d work).
         const double own_i = stress_over_rho[i][0] * weight_i;
         const double own_j = stress_over_rho[j][0] * weight_j;
-        force = (mi * mj) * (own_i * grad_i + own_j * grad_j - viscosity * grad_w);
-        work_i = corrected_forces ? (mi * mj) * (own_i * grad_i - 0.5 * viscosity * grad_w).dot(vij)
+        const VecD shared = dw_over_r * sliding_term - viscosity * grad_w;
+        force = (mi * mj) * (own_i * grad_i + own_j * grad_j + shared);
+        work_i = corrected_forces ? (mi * mj) * (own_i * grad_i + 0.5 * shared).dot(vij)
                                   : 0.5 * force.dot(vij);
         work_j = force.dot(vij) - work_i;
         push_i = own_i * grad_i.dot(xij);
@@ -1366,7 +1422,7 @@ template <int D> void PairDSPH::compute_in()
         // squared: sigma_i/rho_i^2 + sigma_j/rho_j^2; product: (sigma_i + sigma_j)/(rho_i rho_j).
         const VecD own_i = (block_of(stress_over_rho[i]) * weight_i) * grad_i;
         const VecD own_j = (block_of(stress_over_rho[j]) * weight_j) * grad_j;
-        VecD shared = -viscosity * grad_w;
+        VecD shared = dw_over_r * sliding_term - viscosity * grad_w;
         if (artificial_stress) {
           // f = W(r) / W(mean spacing), the spacing from the particle volumes.
           const double ratio = pair_weight / kernel.value(0.5 * (spacing[i] + spacing[j]));
@@ -1754,7 +1810,9 @@ void PairDSPH::add_interface_velocity(const Sum *sums, bool any_own_material)
 {
   int any = any_own_material ? 1 : 0, any_all = 0;
   MPI_Allreduce(&any, &any_all, 1, MPI_INT, MPI_MAX, world);
-  if (!any_all) return;
+  // The dissipating pairs need the interface point even where no gradient is the own
+  // material's (adaptive without a jump).
+  if (!any_all && !dissipation_pairs) return;
   using VecD = Eigen::Matrix<double, D, 1>;
   using MatD = Eigen::Matrix<double, D, D>;
   double **x = atom->x;
@@ -1778,16 +1836,18 @@ void PairDSPH::add_interface_velocity(const Sum *sums, bool any_own_material)
   });
 
   // The interface normal of every local interface atom, towards the other materials: the
-  // kernel-weighted mean direction of its foreign neighbours.  (Where the interface meets a
-  // free surface it leans along the surface, and the interface point is approximate.)
+  // kernel-weighted mean direction of its foreign neighbours, from the positions alone (a
+  // restart's set-up pass, which sees the densities of the step's end, finds the same points
+  // for the interface traction).  (Where the interface meets a free surface it leans along
+  // the surface, and the interface point is approximate.)
   if (static_cast<int>(interface_normal.size()) < nlocal * 3) interface_normal.resize(nlocal * 3);
   for (int k = 0; k < nlocal * 3; ++k) interface_normal[k] = 0.0;
   for (const auto &[p, i] : interface_pairs) {
     const int j = pair_j[p];
     if (material[i] == material[j]) continue;
     const VecD xji = xji_of(i, j);
-    Eigen::Map<VecD>(&interface_normal[3 * i]) += (pair_w[p] * volume[j]) * xji;
-    if (j < nlocal) Eigen::Map<VecD>(&interface_normal[3 * j]) -= (pair_w[p] * volume[i]) * xji;
+    Eigen::Map<VecD>(&interface_normal[3 * i]) += pair_w[p] * xji;
+    if (j < nlocal) Eigen::Map<VecD>(&interface_normal[3 * j]) -= pair_w[p] * xji;
   }
   // The fronts of the own and the other materials along that normal, and the distance from
   // the interface half-way between them.
@@ -1824,8 +1884,6 @@ void PairDSPH::add_interface_velocity(const Sum *sums, bool any_own_material)
   comm->forward_comm(this, 10);
   comm_stage = CommStage::STATE;
 
-  if (static_cast<int>(gap_sums.size()) < nlocal * 9) gap_sums.resize(nlocal * 9);
-  for (int k = 0; k < nlocal * 9; ++k) gap_sums[k] = 0.0;
   const auto side_of = [&](int i) {
     dsph::InterfaceSide<D> side;
     for (int a = 0; a < D; ++a) {
@@ -1836,6 +1894,13 @@ void PairDSPH::add_interface_velocity(const Sum *sums, bool any_own_material)
     side.distance = interface_distance[i];
     return side;
   };
+  // The force pass's interface traction needs the interface points of these pairs (and the
+  // ghosts' distances, just sent) even where no gradient is the own material's.
+  interface_points_current = true;
+  if (!any_all) return;
+
+  if (static_cast<int>(gap_sums.size()) < nlocal * 9) gap_sums.resize(nlocal * 9);
+  for (int k = 0; k < nlocal * 9; ++k) gap_sums[k] = 0.0;
   for (const auto &[p, i] : interface_pairs) {
     const int j = pair_j[p];
     if (material[i] == material[j] || pair_dw_over_r[p] == 0.0) continue;
@@ -1877,6 +1942,39 @@ void PairDSPH::add_interface_velocity(const Sum *sums, bool any_own_material)
       Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
       L.template topLeftCorner<D, D>() += correction.transpose();
     }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   The limiters of the interface traction (dsph::interface_limiters) of the dissipating
+   pairs, in pair order, from what the forces see: the velocity estimate and the velocity
+   gradient of the state (fix dsph's strain rate and spin, which the stress update took and
+   a restart carries), so that a continued run's set-up forces are the last ones.
+------------------------------------------------------------------------- */
+
+template <int D> void PairDSPH::find_interface_limiters()
+{
+  using VecD = Eigen::Matrix<double, D, 1>;
+  double **x = atom->x;
+  double **vest = atom->vest;
+  const auto side_of = [&](int i) {
+    dsph::InterfaceSide<D> side;
+    const double *state = fix->state[i];
+    const Eigen::Matrix3d L = dsph::symmetric_from_voigt(state + FixDSPH::STRAIN_RATE) +
+                              dsph::skew_from_components(state + FixDSPH::SPIN);
+    for (int a = 0; a < D; ++a) side.velocity(a) = vest[i][a];
+    side.gradient = L.topLeftCorner<D, D>();
+    side.impedance = 0.0;    // not read by the limiters
+    side.distance = interface_distance[i];
+    return side;
+  };
+  interface_limited.clear();
+  for (const auto &[p, i] : interface_pairs) {
+    const int j = pair_j[p];
+    if (!pair_rules[material[i] * materials.size() + material[j]].dissipates) continue;
+    VecD xij;
+    for (int a = 0; a < D; ++a) xij(a) = x[i][a] - x[j][a];
+    interface_limited.push_back({p, dsph::interface_limiters<D>(side_of(i), side_of(j), xij)});
   }
 }
 
@@ -1945,6 +2043,11 @@ int PairDSPH::pack_forward_comm(int n, int *list_, double *buf, int pbc_flag, in
     for (int a = 0; a < 3; ++a) buf[m++] = image_velocity(j, atom->vest[j], a);
     for (int c = 0; c < 6; ++c) buf[m++] = fix->state[j][FixDSPH::STRESS + c];
     if (viscosity_switch) buf[m++] = shock_factor[j];
+    if (dissipation_pairs) {    // the interface traction's limiters read the gradient
+      for (int c = 0; c < 6; ++c) buf[m++] = fix->state[j][FixDSPH::STRAIN_RATE + c];
+      for (int c = 0; c < 3; ++c) buf[m++] = fix->state[j][FixDSPH::SPIN + c];
+      buf[m++] = fix->yielded(j);
+    }
   }
   return m;
 }
@@ -1999,6 +2102,11 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
     for (int a = 0; a < 3; ++a) atom->vest[i][a] = buf[m++];
     for (int c = 0; c < 6; ++c) fix->state[i][FixDSPH::STRESS + c] = buf[m++];
     if (viscosity_switch) shock_factor[i] = buf[m++];
+    if (dissipation_pairs) {
+      for (int c = 0; c < 6; ++c) fix->state[i][FixDSPH::STRAIN_RATE + c] = buf[m++];
+      for (int c = 0; c < 3; ++c) fix->state[i][FixDSPH::SPIN + c] = buf[m++];
+      fix->yielded(i) = buf[m++];
+    }
   }
 }
 
@@ -2016,6 +2124,7 @@ double PairDSPH::memory_usage()
            sizeof(int);
   bytes += static_cast<double>(moments_gathered.capacity()) * sizeof(char);
   bytes += static_cast<double>(interface_pairs.capacity()) * sizeof(IndexedPair);
+  bytes += static_cast<double>(interface_limited.capacity()) * sizeof(LimitedPair);
   bytes += static_cast<double>(sums_buffer.capacity()) * sizeof(std::max_align_t);
   bytes += static_cast<double>(pair_j.capacity()) * sizeof(int) +
            static_cast<double>(pair_w.capacity() + pair_dw_over_r.capacity()) * sizeof(double) +

@@ -14,6 +14,7 @@ PairStyle(dsph,PairDSPH);
 #include "pair.h"
 #include "update.h"
 
+#include "dsph_interface_velocity.h"
 #include "dsph_kernel.h"
 #include "dsph_materials.h"
 #include "dsph_operator_sums.h"
@@ -98,6 +99,7 @@ class PairDSPH : public Pair {
     char form;
     bool contact;
     bool energy_kept;
+    bool dissipates;    // takes the acoustic interface stress's velocity term (init_style)
   };
   std::vector<PairRule> pair_rules;    // per material pair (a * n + b), set in init_style
   bool pressure_only;         // no deviatoric or artificial stress anywhere (set in init_style)
@@ -117,6 +119,11 @@ class PairDSPH : public Pair {
   CalibrationChoice calibration_choice;
   bool summation_calibration;    // summation keeps each atom's input density as reference
   double viscosity_alpha, viscosity_beta;
+  // The factor on the acoustic Riemann problem's velocity terms of the interface traction between
+  // bonded solids with dsph and adaptive (interface_dissipation; 0: none).
+  double interface_dissipation;
+  bool dissipation_pairs = false;    // a pair rule dissipates (init_style)
+  bool dissipation_given = false;    // the keyword was given
   double artificial_stress_epsilon;
   double xsph_epsilon;
 
@@ -222,6 +229,14 @@ class PairDSPH : public Pair {
   std::vector<double> interface_normal;    // per local atom (3), towards other materials
   std::vector<double> interface_fronts;    // per local atom: own front, other front
   std::vector<IndexedPair> interface_pairs;    // the pairs with an interface atom
+  // The dissipating pairs' limiters of the interface traction, in pair order.
+  struct LimitedPair {
+    std::size_t p;
+    dsph::InterfaceLimiters limiters;
+  };
+  std::vector<LimitedPair> interface_limited;
+  bool interface_points_current = false;    // the interface distances are these pairs'
+  template <int D> void find_interface_limiters();
   // Per local atom: the operator sums of the pass that gathered last, of the kind
   // (dimension, fields, sums) it needs (gather_pair_sums).  One buffer for every kind: each
   // pass has read its sums before the next one gathers (the gradient pass's last until the

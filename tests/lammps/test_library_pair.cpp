@@ -711,6 +711,8 @@ TEST(PairDsphErrors, UnknownKeywordsAndMissingValues)
   expect_error(block_with("pair_style dsph 2.6 interface\n"), {"pair_style dsph interface"});
   expect_error(block_with("pair_style dsph 2.6 viscosity 1.0\n"), {"pair_style dsph viscosity"});
   expect_error(block_with("pair_style dsph 2.6 viscosity -1 0\n"), {"viscosity alpha must be >= 0"});
+  expect_error(block_with("pair_style dsph 2.6 interface_dissipation -0.5\n"),
+               {"interface_dissipation factor must be >= 0, got -0.5"});
   expect_error(block_with("pair_style dsph 2.6 viscosity 1 1 viscosity_switch yes\n"),
                {"Unknown pair style dsph viscosity_switch yes", "(allowed: none, balsara)"});
   expect_error(block_with("fix int all dsph cfl\n"), {"fix dsph cfl"});

@@ -622,3 +622,84 @@ TEST(LmpInterfaceDynamics, BondedSteelAluminiumCarriesAPulseWithoutGrowingAMode)
     EXPECT_GT(rows.back()[7], 0.0) << mode;  // the interface is there (DSPH's terms act)
   }
 }
+
+// Velocity noise (1e-3 m/s, random in x and y) on a bonded interface between two metals at
+// rest, no artificial viscosity, 0.125 mm, for 40 us (about 3700 steps): with the defaults
+// the noise stays at its level or decays and no energy is drawn out of the atoms (the sum of
+// esph stays >= 0), for copper/steel (nearly equal impedances) and tungsten/steel (2.2:1).
+// Without the interface traction's velocity terms (interface_dissipation 0) DSPH's bonded
+// interface pumps internal energy into the noise until the run breaks down (copper/steel at
+// 40 us: kinetic energy x8e8 with dsph, x2e5 with adaptive; docs/choices.md, "Interface
+// dissipation").
+TEST(LmpInterfaceDynamics, BondedInterfacesDampNoiseInsteadOfPumpingIt)
+{
+  const std::string root = DSPH_SOURCE_DIR;
+  struct Pair {
+    const char *name, *m1, *m2;
+    double rho1, rho2;
+  };
+  const Pair pairs[] = {{"copper-steel", "copper_epp", "steel_4340_epp", 8930.0, 7830.0},
+                        {"tungsten-steel", "tungsten_epp", "steel_4340_epp", 19300.0, 7830.0}};
+  const auto run_noise = [&](const Pair& pair, const std::string& mode, const std::string& extra) {
+    const std::string name = std::string("noise-") + pair.name + "-" + mode + (extra.empty() ? "" : "-undamped");
+    const std::string dir = dsph_test::work_dir("lmp-interface-dynamics/" + name);
+    const std::string script =
+        "units si\natom_style sph\natom_modify map array\ndimension 2\nboundary p p p\n"
+        "variable dx equal 1.25e-4\nlattice sq ${dx} origin 0.5 0.5 0.0\n"
+        "region box block 0 $(80*v_dx) 0 $(6*v_dx) $(-0.5*v_dx) $(0.5*v_dx) units box\ncreate_box 2 box\n"
+        "region left block 0 $(40*v_dx) INF INF INF INF units box\n"
+        "region right block $(40*v_dx) INF INF INF INF INF units box\n"
+        "create_atoms 1 region left\ncreate_atoms 2 region right\n"
+        "mass 1 $(" +
+        std::to_string(pair.rho1) + "*v_dx*v_dx)\nmass 2 $(" + std::to_string(pair.rho2) +
+        "*v_dx*v_dx)\nset type 1 sph/rho " + std::to_string(pair.rho1) + "\nset type 2 sph/rho " +
+        std::to_string(pair.rho2) +
+        "\nvariable ux atom 1e-3*random(-1,1,4711)\nvariable uy atom 1e-3*random(-1,1,4712)\n"
+        "velocity all set v_ux v_uy 0.0 units box\n"
+        "pair_style dsph $(2.6*v_dx) interface " +
+        mode + " " + extra + "\npair_coeff * * " + root + "/potentials/metals.dsph " + pair.m1 + " " + pair.m2 +
+        "\nneighbor $(0.3*v_dx) bin\nneigh_modify every 1 delay 0 check yes\n"
+        "fix int all dsph cfl 0.3\nfix 2d all enforce2d\n"
+        "compute e all property/atom esph\ncompute esum all reduce sum c_e\n"
+        "variable etot equal ke+c_esum\ntimestep 1e-9\nrun 0\nvariable dt equal f_int[4]\ntimestep ${dt}\n"
+        "thermo_style custom step time ke c_esum v_etot\nthermo_modify norm no format float %.10g\n"
+        "thermo 200\nrun $(floor(40e-6/v_dt))\n";
+    const auto run = dsph_test::run_lmp(1, dir, name, script);
+    return std::make_pair(run.status, run.output);
+  };
+  for (const Pair& pair : pairs)
+    for (const std::string mode : {"dsph", "adaptive"}) {
+      const auto [status, output] = run_noise(pair, mode, "");
+      ASSERT_EQ(status, 0) << output;
+      const auto rows = thermo_table(output, "v_etot", 5);  // step time ke esum etot
+      ASSERT_GT(rows.size(), 15u) << output;
+      double ke_max = 0.0, esum_min = 0.0, worst_de = 0.0;
+      for (std::size_t k = 1; k < rows.size(); ++k) {
+        ke_max = std::max(ke_max, rows[k][2]);
+        esum_min = std::min(esum_min, rows[k][3]);
+        worst_de = std::max(worst_de, std::fabs(rows[k][4] - rows[0][4]) / rows[0][4]);
+      }
+      const double ke0 = rows.front()[2];
+      std::printf(
+          "measured: noise on a bonded %s interface, %s, 40 us: kinetic energy %.3g at the end, largest %.3g "
+          "(start %.3g), lowest sum of esph %.3g, energy change %.2g\n",
+          pair.name, mode.c_str(), rows.back()[2], ke_max, ke0, esum_min, worst_de);
+      EXPECT_LT(ke_max, 1.05 * ke0) << pair.name << " " << mode;
+      EXPECT_LT(rows.back()[2], 0.5 * ke0) << pair.name << " " << mode;
+      EXPECT_GE(esum_min, -1e-6 * ke0) << pair.name << " " << mode;
+      EXPECT_LT(worst_de, 1e-6) << pair.name << " " << mode;
+    }
+  // The case that would break: copper/steel without the terms.
+  for (const std::string mode : {"dsph", "adaptive"}) {
+    const auto [status, output] = run_noise(pairs[0], mode, "interface_dissipation 0");
+    const auto rows = thermo_table(output, "v_etot", 5);
+    ASSERT_GT(rows.size(), 2u) << output;
+    double ke_max = 0.0;
+    for (const auto& row : rows) ke_max = std::max(ke_max, row[2]);
+    std::printf(
+        "measured: noise on a bonded copper-steel interface, %s, interface_dissipation 0: largest kinetic "
+        "energy %.3g (start %.3g)\n",
+        mode.c_str(), ke_max, rows.front()[2]);
+    EXPECT_GT(ke_max, 100.0 * rows.front()[2]) << mode;
+  }
+}

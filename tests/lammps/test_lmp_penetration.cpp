@@ -27,9 +27,9 @@ TEST(LmpPenetration, ReducedRodPerforatesTheBondedPlatesAndKeepsEnergy)
     std::string mode, density;
     double residual;
   };
-  const std::vector<Case> cases = {{"dsph", "summation", 618.7},  {"isph", "summation", 530.4},
-                                   {"cspm", "summation", 613.9},  {"adaptive", "summation", 638.3},
-                                   {"dsph", "continuity", 659.7}, {"adaptive", "continuity", 648.5}};
+  const std::vector<Case> cases = {{"dsph", "summation", 580.7},  {"isph", "summation", 530.4},
+                                   {"cspm", "summation", 613.9},  {"adaptive", "summation", 612.2},
+                                   {"dsph", "continuity", 624.1}, {"adaptive", "continuity", 627.1}};
   for (const auto& c : cases) {
     const std::string name = c.mode + "-" + c.density;
     const auto n =
@@ -98,7 +98,7 @@ TEST(LmpPenetration, TornSolidWithoutSpallStrengthStopsNamingIt)
 TEST(LmpPenetration, Reduced3dRodThroughTheBondedPlatesInEveryMode)
 {
   const std::map<std::string, double> residual = {
-      {"dsph", 418.5}, {"adaptive", 417.1}, {"isph", 370.5}, {"cspm", 406.9}};
+      {"dsph", 401.0}, {"adaptive", 388.3}, {"isph", 370.5}, {"cspm", 406.9}};
   for (const auto& [mode, expected] : residual) {
     const auto n = dsph_test::run_penetration(
         "in.penetration-3d", "lmp-penetration/3d-" + mode, "penetration 3D (1 mm), " + mode,

@@ -71,5 +71,5 @@ TEST(LmpPenetrationCriterion, AdaptiveFollowsBetterAtNoJumpAndTenfold)
   std::map<std::string, Outcome> x10;
   for (const std::string mode : {"cspm", "dsph", "adaptive"})
     x10[mode] = run_case("x10-" + mode, mode, "steel_x10", 78300.0);
-  expect_adaptive_follows(x10, Outcome{7.54e-3, 93.43}, "tenfold");
+  expect_adaptive_follows(x10, Outcome{7.61e-3, 87.15}, "tenfold");
 }

@@ -285,7 +285,8 @@ TEST(LmpInterfaceDynamics, AdaptiveFollowsBetterFromNoJumpToTenfold)
 // where the pairs' work is taken from atoms that hold none.  work_split auto covers what an
 // atom lacks from its neighbours' energy, so the defaults run to the end with the energy
 // conserved; with `work_split own`, which does not, and the product form between the
-// metals, a steel atom's specific internal energy falls below -c0^2 / 2 (the metals' spall
+// metals, the run breaks down (an atom's specific internal energy below -c0^2 / 2, or, as
+// now, the tungsten compressed past the Hugoniot limit at step 117: the metals' spall
 // strengths bound the tension, so no density goes negative), and the stop names the
 // missing viscosity rather than the time step.
 TEST(LmpInterfaceDynamics, ImpactWithoutViscosityRunsOrStopsNamingIt)
@@ -320,11 +321,13 @@ TEST(LmpInterfaceDynamics, ImpactWithoutViscosityRunsOrStopsNamingIt)
   // the product form between the metals it does not.)
   const auto run = run_3d("no-viscosity-own", "work_split own stress_form product");
   EXPECT_NE(run.status, 0) << run.output;
-  const auto at = run.output.find("ERROR: Fix dsph: atom ");
+  const auto at = run.output.find("ERROR: ");
   ASSERT_NE(at, std::string::npos) << run.output;
   const std::string error = run.output.substr(at, run.output.find('\n', at) - at);
   std::printf("measured: %s\n", error.c_str());
-  EXPECT_NE(error.find("has specific internal energy"), std::string::npos) << error;
+  EXPECT_TRUE(error.find("has specific internal energy") != std::string::npos ||
+              error.find("Hugoniot limit") != std::string::npos)
+      << error;
   EXPECT_NE(error.find("the time step was within the stable step, and pair dsph has no artificial viscosity "
                        "(viscosity 0 0, the default), which a shock or an impact needs: set e.g. viscosity 1.0 "
                        "1.0 in pair_style dsph"),

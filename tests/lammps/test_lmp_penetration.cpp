@@ -52,9 +52,9 @@ TEST(LmpPenetration, ReducedRodPerforatesTheBondedPlatesAndKeepsEnergy)
 
 // Without spall strengths (metals.dsph with its spall_strength lines taken out) dsph
 // continuity with the defaults runs to the end with the energy kept; with the product form
-// between the metals it stops at the stable step and with artificial viscosity (an
-// aluminium atom's energy below -c0^2 / 2 at step 734), and the error names the spall
-// strength.
+// between the metals and `work_split own` it stops at the stable step and with artificial
+// viscosity (an aluminium atom's energy below -c0^2 / 2 at step 644), and the error names
+// the spall strength.
 TEST(LmpPenetration, TornSolidWithoutSpallStrengthStopsNamingIt)
 {
   const std::string dir = dsph_test::work_dir("lmp-penetration/no-spall");
@@ -81,7 +81,7 @@ TEST(LmpPenetration, TornSolidWithoutSpallStrengthStopsNamingIt)
   EXPECT_GE(n.at("time"), 40e-6);
   EXPECT_LT(std::fabs(n.at("energy_change")), 1e-10);
 
-  const auto run = dsph_test::run_lmp(2, dir, "penetration", script("stress_form product"));
+  const auto run = dsph_test::run_lmp(2, dir, "penetration", script("stress_form product work_split own"));
   EXPECT_NE(run.status, 0) << run.output;
   const auto at = run.output.find("ERROR");
   ASSERT_NE(at, std::string::npos) << run.output;

@@ -85,18 +85,27 @@ inline double interface_gap_weight(double impedance_i, double impedance_j, doubl
   return 0.5 * interface_share(impedance_i, impedance_j) / interface_fraction(distance_i, distance_j);
 }
 
-// gap_ij of side i against side j (above), xji = x_j - x_i.  Zero when both impedances are
-// zero (no sound speed on either side: nothing to share).
+// v_j^R - v_i^L: the two sides' velocities extrapolated with their gradients to the
+// interface point between them (above), xji = x_j - x_i.
 template <int D>
-Eigen::Matrix<double, D, 1> interface_gap(const InterfaceSide<D>& i, const InterfaceSide<D>& j,
-                                          const Eigen::Matrix<double, D, 1>& xji)
+Eigen::Matrix<double, D, 1> extrapolated_difference(const InterfaceSide<D>& i, const InterfaceSide<D>& j,
+                                                    const Eigen::Matrix<double, D, 1>& xji)
 {
   using Vec = Eigen::Matrix<double, D, 1>;
   const double theta_i = interface_fraction(i.distance, j.distance);
   const double theta_j = 1.0 - theta_i;
   const Vec vi = i.velocity + theta_i * (i.gradient * xji);
   const Vec vj = j.velocity - theta_j * (j.gradient * xji);
-  return interface_gap_weight(i.impedance, j.impedance, i.distance, j.distance) * (vj - vi);
+  return vj - vi;
+}
+
+// gap_ij of side i against side j (above), xji = x_j - x_i.  Zero when both impedances are
+// zero (no sound speed on either side: nothing to share).
+template <int D>
+Eigen::Matrix<double, D, 1> interface_gap(const InterfaceSide<D>& i, const InterfaceSide<D>& j,
+                                          const Eigen::Matrix<double, D, 1>& xji)
+{
+  return interface_gap_weight(i.impedance, j.impedance, i.distance, j.distance) * extrapolated_difference<D>(i, j, xji);
 }
 
 // The acoustic Riemann problem between two elastic solids has, besides the impedance-
@@ -133,9 +142,7 @@ InterfaceLimiters interface_limiters(const InterfaceSide<D>& i, const InterfaceS
   using Vec = Eigen::Matrix<double, D, 1>;
   const double rsq = xij.squaredNorm();
   if (!(rsq > 0.0)) return {};
-  const double theta_i = interface_fraction(i.distance, j.distance);
-  const Vec extrapolated =
-      (i.velocity - theta_i * (i.gradient * xij)) - (j.velocity + (1.0 - theta_i) * (j.gradient * xij));
+  const Vec extrapolated = -extrapolated_difference<D>(i, j, Vec(-xij));
   const Vec plain = i.velocity - j.velocity;
   const double plain_normal = plain.dot(xij), extrapolated_normal = extrapolated.dot(xij);
   const Vec plain_tangential = plain - (plain_normal / rsq) * xij;

@@ -23,11 +23,12 @@ namespace {
 
 // `extra`: the pair keywords instead of the example's (empty: the example's); `tag` names the
 // run's folder apart from the example's; `lattice`: the input's lattice variable (empty: its
-// default); `after`: commands run after the input.
+// default); `after`: commands run after the input; `cutoff`: the kernel support in spacings
+// (empty: the input's 2.6).
 dsph_test::RunResult run_taylor_bar(int ranks, const std::string& mode, const std::string& dx, const std::string& t_end,
                                     const std::string& input = "in.taylor-bar", const std::string& extra = "",
                                     const std::string& tag = "", const std::string& lattice = "",
-                                    const std::string& after = "")
+                                    const std::string& after = "", const std::string& cutoff = "")
 {
   const std::string dir =
       dsph_test::work_dir("lmp-taylor-bar/" + input + "-" + mode + "-" + dx + tag + "-np" + std::to_string(ranks));
@@ -35,6 +36,7 @@ dsph_test::RunResult run_taylor_bar(int ranks, const std::string& mode, const st
                              "\nvariable t_end string " + t_end + "\nvariable out string " + dir + "\n" +
                              (extra.empty() ? "" : "variable extra string \"" + extra + "\"\n") +
                              (lattice.empty() ? "" : "variable lattice string " + lattice + "\n") +
+                             (cutoff.empty() ? "" : "variable cutoff string " + cutoff + "\n") +
                              dsph_test::include_example("taylor-bar/" + input) + after;
   return dsph_test::run_lmp(ranks, dir, "taylor-bar", script);
 }
@@ -53,6 +55,9 @@ constexpr double kSwitchedLength = 19.51e-3;
 // 8; and isph's foot at R/dx = 4 with Balsara's switch (README.md).
 constexpr const char* kShear = "viscosity 1.0 1.0 artificial_stress 0.3 viscosity_switch shear";
 constexpr double kShearFoot = 10.24e-3, kShearLength = 19.09e-3, kBalsaraFoot = 7.37e-3;
+// The same at R/dx = 4 with a kernel support of 4.6 spacings (details.md, "The foot radius and the
+// kernel support").
+constexpr double kWideSupportFoot = 8.81e-3, kWideSupportLength = 18.44e-3;
 
 }  // namespace
 
@@ -192,6 +197,27 @@ TEST(LmpTaylorBar, ShearSwitchTakesTheViscosityOutOfTheFoot)
   EXPECT_NEAR(numbers.at("foot_radius"), kShearFoot, 0.04 * kShearFoot);
   EXPECT_GT(numbers.at("foot_radius"), 1.25 * kBalsaraFoot);
   EXPECT_NEAR(numbers.at("length"), kShearLength, 0.03 * kShearLength);
+}
+
+// The same with a kernel support of 4.6 spacings instead of 2.6 (details.md, "The foot radius
+// and the kernel support"): more neighbours give a narrower foot at one resolution.  Asserted:
+// 80 us reached, the energy kept, the foot within 4 % of the measured 8.81 mm and at least 10 %
+// narrower than with 2.6 spacings (10.24 mm), the length within 2 % of the measured 18.44 mm.
+TEST(LmpTaylorBar, WiderKernelSupportNarrowsTheFoot)
+{
+  const auto run = run_taylor_bar(2, "isph", "0.8e-3", "80e-6", "in.taylor-bar", kShear, "-cutoff4.6", "", "", "4.6");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto numbers = dsph_test::closing_numbers(run.output, "taylor-bar");
+  ASSERT_TRUE(numbers.count("foot_radius")) << run.output;
+  std::printf(
+      "measured: Taylor bar, isph at R/dx = 4, support 4.6 spacings, %s: length %.5g m, foot radius %.5g m, "
+      "energy change %.3g, %.0f steps\n",
+      kShear, numbers.at("length"), numbers.at("foot_radius"), numbers.at("energy_change"), numbers.at("steps"));
+  EXPECT_GE(numbers.at("time"), 80e-6);
+  EXPECT_LT(std::fabs(numbers.at("energy_change")), 1e-9);
+  EXPECT_NEAR(numbers.at("foot_radius"), kWideSupportFoot, 0.04 * kWideSupportFoot);
+  EXPECT_LT(numbers.at("foot_radius"), 0.9 * kShearFoot);
+  EXPECT_NEAR(numbers.at("length"), kWideSupportLength, 0.02 * kWideSupportLength);
 }
 
 // The same rod with the stock MACHDYN styles (in.taylor-bar-machdyn, details.md "MACHDYN on

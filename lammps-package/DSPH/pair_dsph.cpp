@@ -393,6 +393,20 @@ void PairDSPH::init_style()
   for (int itype = 1; itype <= atom->ntypes; ++itype)
     if (!atom->mass_setflag[itype])
       error->all(FLERR, "Pair style dsph: mass of atom type {} is not set", itype);
+  // A kernel support that does not reach past the particle spacing a type's mass stands for
+  // at its material's reference density, (m / rho0)^(1/d), leaves its atoms without
+  // neighbours at that spacing (and the artificial stress's W(r) / W(spacing) without a
+  // denominator).
+  for (int itype = 1; itype <= atom->ntypes; ++itype) {
+    const dsph::Material &mat = materials[type_material[itype]];
+    const double spacing = spacing_of(atom->mass[itype] / mat.rho0, domain->dimension);
+    if (!(cutoff > spacing))
+      error->all(FLERR,
+                 "Pair style dsph cutoff {} (the kernel support radius) is not above the particle "
+                 "spacing {:.6g} of atom type {} ((mass / rho0)^(1/{}), material {}): its atoms "
+                 "have no neighbours at that spacing; use a cutoff of 2-3 spacings (e.g. {:.6g})",
+                 cutoff, spacing, itype, domain->dimension, mat.name, 2.6 * spacing);
+  }
 
   if (force->pair != this)
     error->all(FLERR,

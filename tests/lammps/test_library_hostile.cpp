@@ -234,6 +234,26 @@ TEST(Hostile, NonPositiveDensityAtSetUpNamesTheAtom)
         }
 }
 
+// A kernel support that does not reach past the particle spacing (1 here, the types' mass /
+// rho0 a unit volume): the run is refused before it starts, naming the type, its spacing and
+// a cutoff that would do.
+TEST(Hostile, CutoffNotAboveTheParticleSpacingIsRefused)
+{
+  for (const int dim : {2, 3})
+    for (const char* cutoff : {"0.5", "1"}) {
+      const HostileBlock b{dim};
+      std::string physics = dsph_test::hostile_physics(b, materials_file(), "dsph", "summation");
+      const std::string stock = "pair_style dsph 2.6 ";
+      ASSERT_NE(physics.find(stock), std::string::npos);
+      physics.replace(physics.find(stock), stock.size(), std::string("pair_style dsph ") + cutoff + " ");
+      const Outcome o = run_case("cutoff", dsph_test::hostile_geometry(b) + physics + "run 10\n");
+      expect_error(o, std::to_string(dim) + "d cutoff " + cutoff,
+                   {std::string("Pair style dsph cutoff ") + cutoff +
+                        " (the kernel support radius) is not above the particle spacing 1 of atom type 1",
+                    "use a cutoff of 2-3 spacings (e.g. 2.6)"});
+    }
+}
+
 // Masses are per type (atom_style sph): LAMMPS itself refuses a zero or negative one.
 TEST(Hostile, NonPositiveMassIsRefusedByLammps)
 {

@@ -41,6 +41,19 @@ dsph_test::RunResult run_taylor_bar(int ranks, const std::string& mode, const st
   return dsph_test::run_lmp(ranks, dir, "taylor-bar", script);
 }
 
+// The closing numbers of a run that ended (status 0, the closing line printed); none, with the
+// failure recorded, otherwise.
+std::map<std::string, double> ended_run_numbers(const dsph_test::RunResult& run)
+{
+  if (run.status != 0) {
+    ADD_FAILURE() << "exit status " << run.status << "\n" << run.output;
+    return {};
+  }
+  auto numbers = dsph_test::closing_numbers(run.output, "taylor-bar");
+  if (!numbers.count("energy_change")) ADD_FAILURE() << "no closing line\n" << run.output;
+  return numbers.count("energy_change") ? numbers : std::map<std::string, double>{};
+}
+
 // The example's runs (./dsph run taylor-bar, taylor.md): the final length at its finest
 // spacing (R/dx = 8) and the foot radius at this test's (R/dx = 4).
 constexpr double kIsphLength = 19.34e-3, kIsphFoot = 8.94e-3;
@@ -72,9 +85,8 @@ TEST(LmpTaylorBar, ReachesTheEndKeepsEnergyAndMatchesTheExample)
   };
   for (const Expected expected : {Expected{"isph", kIsphLength, kIsphFoot}, Expected{"dsph", kDsphLength, kDsphFoot}}) {
     const auto run = run_taylor_bar(2, expected.mode, "0.8e-3", "80e-6");
-    ASSERT_EQ(run.status, 0) << run.output;
-    const auto numbers = dsph_test::closing_numbers(run.output, "taylor-bar");
-    ASSERT_TRUE(numbers.count("length")) << run.output;
+    const auto numbers = ended_run_numbers(run);
+    if (numbers.empty()) return;
     std::printf(
         "measured: Taylor bar, %s at R/dx = 4: %.0f steps to %.4g s, length %.5g m, foot radius %.5g m, largest "
         "plastic strain %.3g, energy change %.3g\n",
@@ -121,9 +133,8 @@ TEST(LmpTaylorBar, EitherLatticeKeepsTheTwoRodsMirrorImages)
   for (const std::string lattice : {"sc", "fcc"}) {
     const auto run = run_taylor_bar(2, "dsph", "0.8e-3", "10e-6", "in.taylor-bar", "", "-" + lattice, lattice,
                                     "write_dump all custom ${out}/all.final id x y z modify sort id\n");
-    ASSERT_EQ(run.status, 0) << run.output;
-    const auto numbers = dsph_test::closing_numbers(run.output, "taylor-bar");
-    ASSERT_TRUE(numbers.count("energy_change")) << run.output;
+    const auto numbers = ended_run_numbers(run);
+    if (numbers.empty()) return;
     const std::string dir = dsph_test::work_dir("lmp-taylor-bar/in.taylor-bar-dsph-0.8e-3-" + lattice + "-np2");
     const auto rows = dsph_test::read_dump_rows(dir + "/all.final");
     std::vector<std::vector<double>> upper, lower;
@@ -165,9 +176,8 @@ TEST(LmpTaylorBar, BalsaraSwitchTakesTheViscosityOutOfThePlasticFlow)
   for (const Settings settings : {Settings{kDocPage, "-doc-page"}, Settings{kSwitched, "-switch"}}) {
     const std::string extra = settings.extra;
     const auto run = run_taylor_bar(2, "dsph", "0.8e-3", "80e-6", "in.taylor-bar", extra, settings.tag);
-    ASSERT_EQ(run.status, 0) << run.output;
-    const auto numbers = dsph_test::closing_numbers(run.output, "taylor-bar");
-    ASSERT_TRUE(numbers.count("length")) << run.output;
+    const auto numbers = ended_run_numbers(run);
+    if (numbers.empty()) return;
     std::printf("measured: Taylor bar, dsph at R/dx = 4, %s: length %.5g m, foot radius %.5g m, energy change %.3g\n",
                 extra.c_str(), numbers.at("length"), numbers.at("foot_radius"), numbers.at("energy_change"));
     EXPECT_GE(numbers.at("time"), 80e-6) << extra;
@@ -180,44 +190,41 @@ TEST(LmpTaylorBar, BalsaraSwitchTakesTheViscosityOutOfThePlasticFlow)
 
 // The doc page's viscosity with viscosity_switch shear at R/dx = 4 with isph: the foot's plastic
 // flow closes in along the axis and opens radially at constant volume without curl, where
-// Balsara's factor leaves Monaghan's term on; the shear switch takes it out.  The run reaches
-// 80 us and keeps the energy; the foot radius is within 4 % of the measured one and at least a
-// quarter wider than with Balsara's switch (7.37 mm); the length is within 3 % of the shear
-// switch's run at R/dx = 8 (19.09 mm; 18.75 mm measured at R/dx = 4).
-TEST(LmpTaylorBar, ShearSwitchTakesTheViscosityOutOfTheFoot)
+// Balsara's factor leaves Monaghan's term on; the shear switch takes it out.  With the input's
+// kernel support (2.6 spacings) the foot radius is within 4 % of the measured 10.24 mm and at
+// least a quarter wider than with Balsara's switch (7.37 mm), the length within 3 % of the
+// shear switch's run at R/dx = 8 (19.09 mm; 18.75 mm measured at R/dx = 4).  With 4.6 spacings
+// (details.md, "The foot radius and the kernel support") more neighbours give a narrower foot:
+// within 4 % of the measured 8.81 mm and at least 10 % narrower than the 2.6 run's, the length
+// within 2 % of the measured 18.44 mm.  Every run reaches 80 us and keeps the energy.
+TEST(LmpTaylorBar, ShearSwitchTakesTheViscosityOutOfTheFootAndTheSupportSetsIt)
 {
-  const auto run = run_taylor_bar(2, "isph", "0.8e-3", "80e-6", "in.taylor-bar", kShear, "-shear");
-  ASSERT_EQ(run.status, 0) << run.output;
-  const auto numbers = dsph_test::closing_numbers(run.output, "taylor-bar");
-  ASSERT_TRUE(numbers.count("foot_radius")) << run.output;
-  std::printf("measured: Taylor bar, isph at R/dx = 4, %s: length %.5g m, foot radius %.5g m, energy change %.3g\n",
-              kShear, numbers.at("length"), numbers.at("foot_radius"), numbers.at("energy_change"));
-  EXPECT_GE(numbers.at("time"), 80e-6);
-  EXPECT_LT(std::fabs(numbers.at("energy_change")), 1e-9);
-  EXPECT_NEAR(numbers.at("foot_radius"), kShearFoot, 0.04 * kShearFoot);
-  EXPECT_GT(numbers.at("foot_radius"), 1.25 * kBalsaraFoot);
-  EXPECT_NEAR(numbers.at("length"), kShearLength, 0.03 * kShearLength);
-}
-
-// The same with a kernel support of 4.6 spacings instead of 2.6 (details.md, "The foot radius
-// and the kernel support"): more neighbours give a narrower foot at one resolution.  Asserted:
-// 80 us reached, the energy kept, the foot within 4 % of the measured 8.81 mm and at least 10 %
-// narrower than with 2.6 spacings (10.24 mm), the length within 2 % of the measured 18.44 mm.
-TEST(LmpTaylorBar, WiderKernelSupportNarrowsTheFoot)
-{
-  const auto run = run_taylor_bar(2, "isph", "0.8e-3", "80e-6", "in.taylor-bar", kShear, "-cutoff4.6", "", "", "4.6");
-  ASSERT_EQ(run.status, 0) << run.output;
-  const auto numbers = dsph_test::closing_numbers(run.output, "taylor-bar");
-  ASSERT_TRUE(numbers.count("foot_radius")) << run.output;
-  std::printf(
-      "measured: Taylor bar, isph at R/dx = 4, support 4.6 spacings, %s: length %.5g m, foot radius %.5g m, "
-      "energy change %.3g, %.0f steps\n",
-      kShear, numbers.at("length"), numbers.at("foot_radius"), numbers.at("energy_change"), numbers.at("steps"));
-  EXPECT_GE(numbers.at("time"), 80e-6);
-  EXPECT_LT(std::fabs(numbers.at("energy_change")), 1e-9);
-  EXPECT_NEAR(numbers.at("foot_radius"), kWideSupportFoot, 0.04 * kWideSupportFoot);
-  EXPECT_LT(numbers.at("foot_radius"), 0.9 * kShearFoot);
-  EXPECT_NEAR(numbers.at("length"), kWideSupportLength, 0.02 * kWideSupportLength);
+  struct Expected {
+    const char* cutoff;  // empty: the input's 2.6
+    double foot, length, length_tolerance;
+  };
+  std::map<std::string, double> foot;
+  for (const Expected expected :
+       {Expected{"", kShearFoot, kShearLength, 0.03}, Expected{"4.6", kWideSupportFoot, kWideSupportLength, 0.02}}) {
+    const std::string cutoff = expected.cutoff;
+    const std::string support = cutoff.empty() ? "2.6" : cutoff;
+    const auto run = run_taylor_bar(2, "isph", "0.8e-3", "80e-6", "in.taylor-bar", kShear,
+                                    cutoff.empty() ? "-shear" : "-shear-cutoff" + cutoff, "", "", cutoff);
+    const auto numbers = ended_run_numbers(run);
+    if (numbers.empty()) return;
+    std::printf(
+        "measured: Taylor bar, isph at R/dx = 4, support %s spacings, %s: length %.5g m, foot radius %.5g m, "
+        "energy change %.3g, %.0f steps\n",
+        support.c_str(), kShear, numbers.at("length"), numbers.at("foot_radius"), numbers.at("energy_change"),
+        numbers.at("steps"));
+    EXPECT_GE(numbers.at("time"), 80e-6) << support;
+    EXPECT_LT(std::fabs(numbers.at("energy_change")), 1e-9) << support;
+    EXPECT_NEAR(numbers.at("foot_radius"), expected.foot, 0.04 * expected.foot) << support;
+    EXPECT_NEAR(numbers.at("length"), expected.length, expected.length_tolerance * expected.length) << support;
+    foot[support] = numbers.at("foot_radius");
+  }
+  EXPECT_GT(foot.at("2.6"), 1.25 * kBalsaraFoot);
+  EXPECT_LT(foot.at("4.6"), 0.9 * foot.at("2.6"));
 }
 
 // The same rod with the stock MACHDYN styles (in.taylor-bar-machdyn, details.md "MACHDYN on
@@ -259,9 +266,8 @@ TEST(LmpTaylorBar, MachdynStylesOnTheSameRodGiveTheDocumentedShape)
 TEST(LmpTaylorBar, BimetalDsphRunsThroughTheRebound)
 {
   const auto run = run_taylor_bar(2, "dsph", "0.5333333e-3", "80e-6", "in.taylor-bimetal");
-  ASSERT_EQ(run.status, 0) << run.output;
-  const auto numbers = dsph_test::closing_numbers(run.output, "taylor-bar");
-  ASSERT_TRUE(numbers.count("length")) << run.output;
+  const auto numbers = ended_run_numbers(run);
+  if (numbers.empty()) return;
   const auto rows = dsph_test::thermo_table(run.output, "v_foot", 10);
   ASSERT_GT(rows.size(), 1u) << run.output;
   double lowest_internal = rows.front()[4];  // thermo column c_esum

@@ -41,17 +41,18 @@ dsph_test::RunResult run_taylor_bar(int ranks, const std::string& mode, const st
   return dsph_test::run_lmp(ranks, dir, "taylor-bar", script);
 }
 
-// The closing numbers of a run that ended (status 0, the closing line printed); none, with the
-// failure recorded, otherwise.
-std::map<std::string, double> ended_run_numbers(const dsph_test::RunResult& run)
+// The closing numbers of a run that ended (status 0, the closing line `name: ...` printed);
+// none, with the failure recorded, otherwise.
+std::map<std::string, double> ended_run_numbers(const dsph_test::RunResult& run, const std::string& name = "taylor-bar")
 {
   if (run.status != 0) {
     ADD_FAILURE() << "exit status " << run.status << "\n" << run.output;
     return {};
   }
-  auto numbers = dsph_test::closing_numbers(run.output, "taylor-bar");
-  if (!numbers.count("energy_change")) ADD_FAILURE() << "no closing line\n" << run.output;
-  return numbers.count("energy_change") ? numbers : std::map<std::string, double>{};
+  const auto numbers = dsph_test::closing_numbers(run.output, name);
+  if (numbers.count("energy_change")) return numbers;
+  ADD_FAILURE() << "no closing line\n" << run.output;
+  return {};
 }
 
 // The example's runs (./dsph run taylor-bar, taylor.md): the final length at its finest
@@ -243,10 +244,9 @@ TEST(LmpTaylorBar, MachdynStylesOnTheSameRodGiveTheDocumentedShape)
     const std::string script = std::string("variable style string ") + expected.style +
                                "\nvariable dx string 0.8e-3\n" +
                                dsph_test::include_example("taylor-bar/in.taylor-bar-machdyn");
-    const auto run = dsph_test::run_lmp(2, dir, "taylor-bar-machdyn", script);
-    ASSERT_EQ(run.status, 0) << run.output;
-    const auto numbers = dsph_test::closing_numbers(run.output, "taylor-bar-machdyn");
-    ASSERT_TRUE(numbers.count("foot_radius")) << run.output;
+    const auto numbers =
+        ended_run_numbers(dsph_test::run_lmp(2, dir, "taylor-bar-machdyn", script), "taylor-bar-machdyn");
+    if (numbers.empty()) return;
     std::printf("measured: Taylor bar, MACHDYN %s at R/dx = 4: length %.5g m, foot radius %.5g m, energy change %.3g\n",
                 expected.style, numbers.at("length"), numbers.at("foot_radius"), numbers.at("energy_change"));
     EXPECT_GE(numbers.at("time"), 80e-6) << expected.style;

@@ -52,6 +52,11 @@ add_executable(dsph-approx tools/dsph_approx.cpp)
 target_link_libraries(dsph-approx PRIVATE dsph_csv)
 target_compile_options(dsph-approx PRIVATE -Wall -Wextra)
 
+# The Taylor bar's axisymmetric finite-element model (examples/taylor-bar): the mesh study
+# of the benchmark's reference, sharing no code with the SPH.
+add_executable(taylor-fe-reference examples/taylor-bar/fe_reference.cpp)
+target_compile_options(taylor-fe-reference PRIVATE -Wall -Wextra)
+
 # LAMMPS: the source tree (styles compile against its src/) and an install prefix
 # (bin/lmp, lib/liblammps.so).  ./dsph build fills both from its cache.
 set(DSPH_LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS 4 Feb 2025 source tree root (holds src/ and cmake/)")

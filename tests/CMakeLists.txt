@@ -18,8 +18,9 @@ target_link_libraries(dsph_cli_tests PRIVATE dsph_csv GTest::gtest_main)
 target_include_directories(dsph_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_compile_definitions(dsph_cli_tests PRIVATE
   DSPH_APPROX_EXE="$<TARGET_FILE:dsph-approx>"
+  DSPH_TAYLOR_FE_EXE="$<TARGET_FILE:taylor-fe-reference>"
   DSPH_TEST_WORK_DIR="${DSPH_TEST_WORK_DIR}/cli")
-add_dependencies(dsph_cli_tests dsph-approx)
+add_dependencies(dsph_cli_tests dsph-approx taylor-fe-reference)
 gtest_discover_tests(dsph_cli_tests TEST_PREFIX "cli." NO_PRETTY_VALUES PROPERTIES LABELS cli)
 
 if(TARGET dsphplugin)

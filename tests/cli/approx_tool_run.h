@@ -1,5 +1,5 @@
-// Runs dsph-approx as a user does (through the shell) and captures its exit status, stdout
-// and stderr; reads its OUT.csv.  Shared by the CLI tests of the adaptive and liu1d options.
+// Runs a program of this build as a user does (through the shell) and captures its exit
+// status, stdout and stderr; reads dsph-approx's OUT.csv.  Shared by the CLI tests.
 #pragma once
 
 #include <sys/wait.h>
@@ -19,11 +19,12 @@ struct ToolRun {
   std::string err;
 };
 
-inline ToolRun run_approx_tool(const std::vector<std::string>& args, const std::filesystem::path& dir)
+inline ToolRun run_tool(const std::string& program, const std::vector<std::string>& args,
+                        const std::filesystem::path& dir)
 {
   const std::filesystem::path out_path = dir / "stdout.txt";
   const std::filesystem::path err_path = dir / "stderr.txt";
-  std::string command = shell_quote(DSPH_APPROX_EXE);
+  std::string command = shell_quote(program);
   for (const std::string& arg : args) command += " " + shell_quote(arg);
   command += " >" + shell_quote(out_path.string()) + " 2>" + shell_quote(err_path.string());
   const int raw = std::system(command.c_str());
@@ -34,6 +35,11 @@ inline ToolRun run_approx_tool(const std::vector<std::string>& args, const std::
   std::filesystem::remove(out_path);
   std::filesystem::remove(err_path);
   return run;
+}
+
+inline ToolRun run_approx_tool(const std::vector<std::string>& args, const std::filesystem::path& dir)
+{
+  return run_tool(DSPH_APPROX_EXE, args, dir);
 }
 
 // OUT.csv as rows of numbers: id, interface, fallback, f, gx, gy, gz.

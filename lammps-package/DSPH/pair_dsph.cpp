@@ -59,6 +59,21 @@ double spacing_of(double volume, int dim)
   return dim == 2 ? std::sqrt(volume) : std::cbrt(volume);
 }
 
+// A scratch vector with at least n elements, its capacity grown to n exactly where it must
+// grow (resize alone would double it).
+template <class T> void grow_exactly(std::vector<T> &v, std::size_t n)
+{
+  if (v.size() >= n) return;
+  v.reserve(n);
+  v.resize(n);
+}
+
+// Bytes rounded up to whole doubles.
+constexpr std::size_t whole_doubles(std::size_t bytes)
+{
+  return (bytes + sizeof(double) - 1) / sizeof(double) * sizeof(double);
+}
+
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -99,6 +114,7 @@ PairDSPH::~PairDSPH()
     memory->destroy(cutsq);
   }
   destroy_work_arrays();
+  memory->destroy(pair_force);    // not a work array: sized by the local atoms
 }
 
 /* ----------------------------------------------------------------------
@@ -581,7 +597,6 @@ void PairDSPH::destroy_work_arrays()
   memory->destroy(own_material);
   memory->destroy(at_interface);
   memory->destroy(interface_distance);
-  memory->destroy(pair_force);
   memory->destroy(own_correction);
   memory->destroy(all_correction);
   memory->destroy(cooling_scale);
@@ -595,9 +610,22 @@ void PairDSPH::grow_work_arrays()
   // The arrays a setting needs and no other: a fluid without viscosity keeps one stress
   // component, isph no correction matrices (its gradient has none), and the artificial
   // stress, the cooling shares and the viscosity switch's factor exist only where they are on.
-  const WorkLayout wanted{pressure_only ? 1 : 6, uses_corrections(),
-                          artificial_stress_epsilon > 0.0, limits_cooling(),
-                          viscosity_switch != ViscositySwitch::NONE};
+  // The density sums' scratch only with summation, the interface distances only where a
+  // gradient can be DSPH's own-material one with the interface velocity (isph's and CSPM's
+  // never are; add_interface_velocity and gradient_of), the forces only for local atoms.
+  const WorkLayout wanted{pressure_only ? 1 : 6,
+                          uses_corrections(),
+                          artificial_stress_epsilon > 0.0,
+                          limits_cooling(),
+                          viscosity_switch != ViscositySwitch::NONE,
+                          summation,
+                          interface_velocity && interface_method != dsph::Method::isph &&
+                              interface_method != dsph::Method::cspm};
+  if (atom->nlocal > nmax_force) {
+    // A sixteenth more: ranks trade atoms at every neighbour list build.
+    nmax_force = atom->nlocal + atom->nlocal / 16 + 1;
+    memory->grow(pair_force, nmax_force, 3, "dsph:pair_force");
+  }
   if (atom->nmax <= nmax && wanted == layout) return;
   nmax = MAX(nmax, atom->nmax);
   layout = wanted;
@@ -607,6 +635,10 @@ void PairDSPH::grow_work_arrays()
   const auto create_ints = [&](int *&array, const char *name) {
     memory->create(array, nmax, name);
     work_bytes_per_atom += sizeof(int);
+  };
+  const auto create_flags = [&](char *&array, const char *name) {
+    memory->create(array, nmax, name);
+    work_bytes_per_atom += sizeof(char);
   };
   const auto create_doubles = [&](double *&array, const char *name) {
     memory->create(array, nmax, name);
@@ -622,12 +654,11 @@ void PairDSPH::grow_work_arrays()
   create_doubles(sound_speed, "dsph:sound_speed");
   create_doubles(inverse_density, "dsph:inverse_density");
   create_columns(stress_over_rho, layout.stress_columns, "dsph:stress_over_rho");
-  create_doubles(summed_density, "dsph:summed_density");
+  if (layout.summation) create_doubles(summed_density, "dsph:summed_density");
   create_columns(velocity_gradient, 9, "dsph:velocity_gradient");
-  create_ints(own_material, "dsph:own_material");
-  create_ints(at_interface, "dsph:at_interface");
-  create_doubles(interface_distance, "dsph:interface_distance");
-  create_columns(pair_force, 3, "dsph:pair_force");
+  create_flags(own_material, "dsph:own_material");
+  create_flags(at_interface, "dsph:at_interface");
+  if (layout.interface_distances) create_doubles(interface_distance, "dsph:interface_distance");
   if (layout.corrections) {
     create_columns(own_correction, 9, "dsph:own_correction");
     create_columns(all_correction, 9, "dsph:all_correction");
@@ -975,11 +1006,32 @@ template <class Sum> Sum *PairDSPH::sums_room(int n)
 {
   static_assert(std::is_trivially_destructible_v<Sum>, "sums are overwritten, never destroyed");
   static_assert(alignof(Sum) <= alignof(std::max_align_t), "the buffer's alignment");
-  const std::size_t words =
-      (static_cast<std::size_t>(n) * sizeof(Sum) + sizeof(std::max_align_t) - 1) /
-      sizeof(std::max_align_t);
-  if (sums_buffer.size() < words) sums_buffer.resize(words);
-  return reinterpret_cast<Sum *>(sums_buffer.data());
+  return static_cast<Sum *>(buffer_room(static_cast<std::size_t>(n) * sizeof(Sum), false));
+}
+
+/* ----------------------------------------------------------------------
+   The shared buffer with room for `bytes` from its start.  A pass's sums need nothing of
+   what it held (keep false): a buffer that must grow is given up first and made again at
+   exactly the size (resize alone would double it, and the kinds grow pass by pass in a
+   step).  The interface weights grow it block by block and keep what is written (keep
+   true): by an eighth at least, so that each block does not copy the whole.
+------------------------------------------------------------------------- */
+
+void *PairDSPH::buffer_room(std::size_t bytes, bool keep)
+{
+  const std::size_t words = (bytes + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t);
+  if (sums_buffer.size() < words) {
+    if (words > sums_buffer.capacity()) {
+      if (keep) {
+        sums_buffer.reserve(std::max(words, sums_buffer.capacity() + sums_buffer.capacity() / 8));
+      } else {
+        std::vector<std::max_align_t>().swap(sums_buffer);
+        sums_buffer.reserve(words);
+      }
+    }
+    sums_buffer.resize(words);
+  }
+  return sums_buffer.data();
 }
 
 /* ----------------------------------------------------------------------
@@ -1016,27 +1068,43 @@ template <int D> void PairDSPH::compute_summation_volumes(const dsph::CubicSplin
 
   // Where the spacing jumps at an interface, 1 / sum W is biased by the other material's
   // particles; a few fixed-point steps from the own material alone remove that bias.
-  // The positions stay through the steps: each interface atom's kernel weights once.
+  // The positions stay through the steps: each interface atom's kernel weights once.  They
+  // go to the sums buffer, whose sums the volumes above have read and which the density's
+  // sums (sum_density_in) overwrite next: one block per atom in interface_atoms' order, the
+  // count of its neighbours in the support and the neighbours (ints, to a whole double),
+  // then their weights.
   const dsph::ParticleView geometry{atom->x[0], volume, material, nullptr};
-  interface_weight_start.assign(1, 0);
+  const auto int_bytes = [](int count) {
+    return whole_doubles((static_cast<std::size_t>(count) + 1) * sizeof(int));
+  };
+  std::size_t used = 0;
   for (const int i : interface_atoms) {
     const int jnum = gather_candidates(i);
-    const std::size_t start = interface_weight_start.back();
-    interface_neighbours.resize(start + jnum);
-    interface_weights.resize(start + jnum);
+    // Room for all candidates; the weights then move down behind the neighbours kept.
+    char *block =
+        static_cast<char *>(buffer_room(
+            used + int_bytes(jnum) + static_cast<std::size_t>(jnum) * sizeof(double), true)) +
+        used;
+    int *header = reinterpret_cast<int *>(block);
+    double *weights = reinterpret_cast<double *>(block + int_bytes(jnum));
     const int count = dsph::supported_weights(kernel, atom->x[0], i, candidates.data(), jnum,
-                                              interface_neighbours.data() + start,
-                                              interface_weights.data() + start);
-    interface_weight_start.push_back(start + count);
+                                              header + 1, weights);
+    header[0] = count;
+    std::memmove(block + int_bytes(count), weights,
+                 static_cast<std::size_t>(count) * sizeof(double));
+    used += int_bytes(count) + static_cast<std::size_t>(count) * sizeof(double);
   }
   const double self_weight = kernel.value(0.0);
+  const char *blocks = reinterpret_cast<const char *>(sums_buffer.data());
   for (int step = 0; step < INTERFACE_VOLUME_STEPS; ++step) {
-    for (std::size_t k = 0; k < interface_atoms.size(); ++k) {
-      const std::size_t start = interface_weight_start[k];
-      const int count = static_cast<int>(interface_weight_start[k + 1] - start);
-      summed_density[interface_atoms[k]] = dsph::own_material_volume(
-          geometry, interface_atoms[k], interface_neighbours.data() + start,
-          interface_weights.data() + start, count, self_weight);
+    std::size_t at = 0;
+    for (const int i : interface_atoms) {
+      const int *header = reinterpret_cast<const int *>(blocks + at);
+      const int count = header[0];
+      const double *weights = reinterpret_cast<const double *>(blocks + at + int_bytes(count));
+      summed_density[i] =
+          dsph::own_material_volume(geometry, i, header + 1, weights, count, self_weight);
+      at += int_bytes(count) + static_cast<std::size_t>(count) * sizeof(double);
     }
     for (const int i : interface_atoms) volume[i] = summed_density[i];
     forward_volumes();
@@ -1145,8 +1213,7 @@ template <int D, unsigned Sums> void PairDSPH::velocity_gradient_in()
   int interfaces = 0, fallbacks = 0;
   bool any_own_material = false;
   const bool all_divergence_wanted = density_rate_all && !summation && Sum::Set::kMoment;
-  if (all_divergence_wanted && static_cast<int>(all_divergence.size()) < atom->nlocal)
-    all_divergence.resize(atom->nlocal);
+  if (all_divergence_wanted) grow_exactly(all_divergence, atom->nlocal);
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
@@ -1296,10 +1363,24 @@ template <int D> void PairDSPH::compute_in()
   // (isph's is I): decided once, so that the common pair takes no call per side.
   const bool plain_sides = !corrected_forces || interface_method == dsph::Method::isph;
   // The interface traction needs this step's interface points (the gradient pass before the
-  // forces finds them; a force evaluation without one takes none).
+  // forces finds them; a force evaluation without one takes none), for its pairs with a local
+  // interface atom (those the gradient pass found them for).
   const bool traction_current = dissipation_pairs && interface_points_current && pair_terms_fresh();
-  if (traction_current) find_interface_limiters<D>();
-  std::size_t next_limited = 0;    // the pairs come in order; so do interface_limited's
+  // Its limiters (dsph::interface_limiters) from what the forces see: the velocity estimate
+  // and the velocity gradient of the state (fix dsph's strain rate and spin, which the stress
+  // update took and a restart carries), so that a continued run's set-up forces are the last
+  // ones.  Found pair by pair as the pass comes to them: it changes none of their inputs.
+  const auto limiter_side_of = [&](int k) {
+    dsph::InterfaceSide<D> side;
+    const double *state = fix->state[k];
+    const Eigen::Matrix3d L = dsph::symmetric_from_voigt(state + FixDSPH::STRAIN_RATE) +
+                              dsph::skew_from_components(state + FixDSPH::SPIN);
+    for (int a = 0; a < D; ++a) side.velocity(a) = vest[k][a];
+    side.gradient = L.topLeftCorner<D, D>();
+    side.impedance = 0.0;    // not read by the limiters
+    side.distance = interface_distance[k];
+    return side;
+  };
   for (int i = 0; i < nlocal; ++i) {
     double *xsph_i = fix->state[i] + FixDSPH::XSPH;
     xsph_i[0] = xsph_i[1] = xsph_i[2] = 0.0;
@@ -1378,10 +1459,9 @@ template <int D> void PairDSPH::compute_in()
       double viscosity = artificial_viscosity;
       VecD sliding_term = VecD::Zero();
       if (rule.dissipates && traction_current) {
-        while (next_limited < interface_limited.size() && interface_limited[next_limited].p < p)
-          ++next_limited;
-        if (next_limited < interface_limited.size() && interface_limited[next_limited].p == p) {
-          const dsph::InterfaceLimiters &limiters = interface_limited[next_limited].limiters;
+        if (at_interface[i] || (j_local && at_interface[j])) {
+          const dsph::InterfaceLimiters limiters =
+              dsph::interface_limiters<D>(limiter_side_of(i), limiter_side_of(j), xij);
           viscosity = dsph::combined_normal_viscosity(
               artificial_viscosity,
               dsph::interface_normal_viscosity(
@@ -1747,8 +1827,8 @@ template <int D> void PairDSPH::compute_corrections()
   using Row = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
   double **x = atom->x;
   const int nlocal = atom->nlocal;
-  if (static_cast<int>(moment_count.size()) < 2 * nlocal) moment_count.resize(2 * nlocal);
-  if (static_cast<int>(moments_gathered.size()) < nlocal) moments_gathered.resize(nlocal);
+  grow_exactly(moment_count, 2 * static_cast<std::size_t>(nlocal));
+  grow_exactly(moments_gathered, nlocal);
   // With density summation the gradient pass (pre_force) had these pairs and volumes, and
   // an atom without neighbours of another material has its moment over all neighbours in
   // its sums: the same terms, added in the same order as below, so the same matrix to the
@@ -1850,57 +1930,82 @@ void PairDSPH::add_interface_velocity(const Sum *sums, bool any_own_material)
 
   // The pairs with a local interface atom at one end (a small part of all pairs; every
   // pair of different materials is one, i being local): every pass below needs only those.
+  // Their store grows by an eighth when full (it keeps its size from step to step).
   const auto is_interface = [&](int i) {
     return i < nlocal && at_interface[i];
   };
   interface_pairs.clear();
-  for_each_pair([&](std::size_t p, int i, int j) {
-    if (is_interface(i) || is_interface(j)) interface_pairs.push_back({p, i});
-  });
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const bool i_interface = is_interface(list->ilist[ii]);
+    const std::size_t first = pair_first[ii];
+    for (std::size_t p = first; p < pair_first[ii + 1]; ++p) {
+      if (!i_interface && !is_interface(pair_j[p])) continue;
+      if (interface_pairs.size() == interface_pairs.capacity())
+        interface_pairs.reserve(interface_pairs.size() + interface_pairs.size() / 8 + 64);
+      interface_pairs.push_back({ii, static_cast<int>(p - first)});
+    }
+  }
+  // visit(p, i, j) for each of them, in pair order.
+  const auto for_each_interface_pair = [&](auto &&visit) {
+    for (const RunPair &pair : interface_pairs) {
+      const std::size_t p = pair_first[pair.ii] + pair.offset;
+      visit(p, list->ilist[pair.ii], pair_j[p]);
+    }
+  };
+
+  // The interface atoms' slots (an own-material gradient is an interface atom's).
+  grow_exactly(interface_slot, nlocal);
+  int slots = 0;
+  for (int i = 0; i < nlocal; ++i)
+    interface_slot[i] = at_interface[i] || own_material[i] ? slots++ : -1;
+  // i's slot, or -1 for a ghost or an atom away from the interface.
+  const auto slot_of = [&](int i) {
+    return i < nlocal ? interface_slot[i] : -1;
+  };
 
   // The interface normal of every local interface atom, towards the other materials: the
   // kernel-weighted mean direction of its foreign neighbours, from the positions alone (a
   // restart's set-up pass, which sees the densities of the step's end, finds the same points
   // for the interface traction).  (Where the interface meets a free surface it leans along
   // the surface, and the interface point is approximate.)
-  if (static_cast<int>(interface_normal.size()) < nlocal * 3) interface_normal.resize(nlocal * 3);
-  for (int k = 0; k < nlocal * 3; ++k) interface_normal[k] = 0.0;
-  for (const auto &[p, i] : interface_pairs) {
-    const int j = pair_j[p];
-    if (material[i] == material[j]) continue;
+  grow_exactly(interface_normal, 3 * static_cast<std::size_t>(slots));
+  std::fill(interface_normal.begin(), interface_normal.begin() + 3 * slots, 0.0);
+  for_each_interface_pair([&](std::size_t p, int i, int j) {
+    if (material[i] == material[j]) return;
     const VecD xji = xji_of(i, j);
-    Eigen::Map<VecD>(&interface_normal[3 * i]) += pair_w[p] * xji;
-    if (j < nlocal) Eigen::Map<VecD>(&interface_normal[3 * j]) -= pair_w[p] * xji;
-  }
+    if (slot_of(i) >= 0) Eigen::Map<VecD>(&interface_normal[3 * slot_of(i)]) += pair_w[p] * xji;
+    if (slot_of(j) >= 0) Eigen::Map<VecD>(&interface_normal[3 * slot_of(j)]) -= pair_w[p] * xji;
+  });
   // The fronts of the own and the other materials along that normal, and the distance from
   // the interface half-way between them.
-  if (static_cast<int>(interface_fronts.size()) < nlocal * 2) interface_fronts.resize(nlocal * 2);
-  for (int i = 0; i < nlocal; ++i) {
-    Eigen::Map<VecD> n(&interface_normal[3 * i]);
+  grow_exactly(interface_fronts, 2 * static_cast<std::size_t>(slots));
+  for (int k = 0; k < slots; ++k) {
+    Eigen::Map<VecD> n(&interface_normal[3 * k]);
     const double size = n.norm();
     if (size > 0.0) n /= size;
-    interface_fronts[2 * i] = 0.0;
-    interface_fronts[2 * i + 1] = INFINITY;
+    interface_fronts[2 * k] = 0.0;
+    interface_fronts[2 * k + 1] = INFINITY;
   }
   const auto add_front = [&](int i, int j, const VecD &xji) {
-    const double along = Eigen::Map<const VecD>(&interface_normal[3 * i]).dot(xji);
+    const int k = slot_of(i);
+    const double along = Eigen::Map<const VecD>(&interface_normal[3 * k]).dot(xji);
     if (material[i] == material[j])
-      interface_fronts[2 * i] = MAX(interface_fronts[2 * i], along);
+      interface_fronts[2 * k] = MAX(interface_fronts[2 * k], along);
     else
-      interface_fronts[2 * i + 1] = MIN(interface_fronts[2 * i + 1], along);
+      interface_fronts[2 * k + 1] = MIN(interface_fronts[2 * k + 1], along);
   };
-  for (const auto &[p, i] : interface_pairs) {
-    const int j = pair_j[p];
+  for_each_interface_pair([&](std::size_t, int i, int j) {
     const VecD xji = xji_of(i, j);
     if (is_interface(i)) add_front(i, j, xji);
     if (is_interface(j)) add_front(j, i, VecD(-xji));
-  }
+  });
   for (int i = 0; i < nlocal + atom->nghost; ++i) interface_distance[i] = 0.0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    if (std::isfinite(interface_fronts[2 * i + 1]))
+    const int k = slot_of(i);
+    if (k >= 0 && std::isfinite(interface_fronts[2 * k + 1]))
       interface_distance[i] =
-          dsph::interface_distance(interface_fronts[2 * i], interface_fronts[2 * i + 1]);
+          dsph::interface_distance(interface_fronts[2 * k], interface_fronts[2 * k + 1]);
   }
   // Ghosts need their owners' gradients and distances.
   comm_stage = CommStage::GRADIENT;
@@ -1922,13 +2027,12 @@ void PairDSPH::add_interface_velocity(const Sum *sums, bool any_own_material)
   interface_points_current = true;
   if (!any_all) return;
 
-  if (static_cast<int>(gap_sums.size()) < nlocal * 9) gap_sums.resize(nlocal * 9);
-  for (int k = 0; k < nlocal * 9; ++k) gap_sums[k] = 0.0;
-  for (const auto &[p, i] : interface_pairs) {
-    const int j = pair_j[p];
-    if (material[i] == material[j] || pair_dw_over_r[p] == 0.0) continue;
+  grow_exactly(gap_sums, D * D * static_cast<std::size_t>(slots));
+  std::fill(gap_sums.begin(), gap_sums.begin() + D * D * slots, 0.0);
+  for_each_interface_pair([&](std::size_t p, int i, int j) {
+    if (material[i] == material[j] || pair_dw_over_r[p] == 0.0) return;
     const bool i_own = own_material[i] != 0, j_own = j < nlocal && own_material[j] != 0;
-    if (!i_own && !j_own) continue;
+    if (!i_own && !j_own) return;
     const VecD xij = -xji_of(i, j);
     const VecD grad_w = pair_dw_over_r[p] * xij;    // grad_i W_ij = -grad_j W_ji
     const dsph::InterfaceSide<D> side_i = side_of(i), side_j = side_of(j);
@@ -1945,15 +2049,15 @@ void PairDSPH::add_interface_velocity(const Sum *sums, bool any_own_material)
     };
     if (i_own) {
       const VecD gap = contact_part(dsph::interface_gap<D>(side_i, side_j, VecD(-xij)), VecD(-xij));
-      Eigen::Map<MatD> into(&gap_sums[9 * i]);
+      Eigen::Map<MatD> into(&gap_sums[D * D * slot_of(i)]);
       into.noalias() += (volume[j] * grad_w) * gap.transpose();
     }
     if (j_own) {
       const VecD gap = contact_part(dsph::interface_gap<D>(side_j, side_i, xij), xij);
-      Eigen::Map<MatD> into(&gap_sums[9 * j]);
+      Eigen::Map<MatD> into(&gap_sums[D * D * slot_of(j)]);
       into.noalias() -= (volume[i] * grad_w) * gap.transpose();
     }
-  }
+  });
   if constexpr (Sum::Set::kMoment) {    // isph has no own-material gradients
     for (int ii = 0; ii < list->inum; ++ii) {
       const int i = list->ilist[ii];
@@ -1961,43 +2065,11 @@ void PairDSPH::add_interface_velocity(const Sum *sums, bool any_own_material)
       const MatD moment = sums[i].same.moment + sums[i].foreign.moment;
       if (!dsph::is_solvable<D>(moment, sums[i].same.count + sums[i].foreign.count)) continue;
       // The sums hold grad(a, c) = d v_c / d x_a; L is its transpose.
-      const MatD correction = moment.inverse() * Eigen::Map<const MatD>(&gap_sums[9 * i]);
+      const MatD correction =
+          moment.inverse() * Eigen::Map<const MatD>(&gap_sums[D * D * slot_of(i)]);
       Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
       L.template topLeftCorner<D, D>() += correction.transpose();
     }
-  }
-}
-
-/* ----------------------------------------------------------------------
-   The limiters of the interface traction (dsph::interface_limiters) of the dissipating
-   pairs, in pair order, from what the forces see: the velocity estimate and the velocity
-   gradient of the state (fix dsph's strain rate and spin, which the stress update took and
-   a restart carries), so that a continued run's set-up forces are the last ones.
-------------------------------------------------------------------------- */
-
-template <int D> void PairDSPH::find_interface_limiters()
-{
-  using VecD = Eigen::Matrix<double, D, 1>;
-  double **x = atom->x;
-  double **vest = atom->vest;
-  const auto side_of = [&](int i) {
-    dsph::InterfaceSide<D> side;
-    const double *state = fix->state[i];
-    const Eigen::Matrix3d L = dsph::symmetric_from_voigt(state + FixDSPH::STRAIN_RATE) +
-                              dsph::skew_from_components(state + FixDSPH::SPIN);
-    for (int a = 0; a < D; ++a) side.velocity(a) = vest[i][a];
-    side.gradient = L.topLeftCorner<D, D>();
-    side.impedance = 0.0;    // not read by the limiters
-    side.distance = interface_distance[i];
-    return side;
-  };
-  interface_limited.clear();
-  for (const auto &[p, i] : interface_pairs) {
-    const int j = pair_j[p];
-    if (!pair_rules[material[i] * materials.size() + material[j]].dissipates) continue;
-    VecD xij;
-    for (int a = 0; a < D; ++a) xij(a) = x[i][a] - x[j][a];
-    interface_limited.push_back({p, dsph::interface_limiters<D>(side_of(i), side_of(j), xij)});
   }
 }
 
@@ -2138,23 +2210,22 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
 double PairDSPH::memory_usage()
 {
   double bytes = static_cast<double>(nmax) * work_bytes_per_atom;
+  bytes += static_cast<double>(nmax_force) * 3 * sizeof(double);
   bytes +=
       static_cast<double>(gap_sums.capacity() + all_divergence.capacity() + shortfall.capacity() +
                           interface_normal.capacity() + interface_fronts.capacity()) *
       sizeof(double);
   bytes += static_cast<double>(candidates.capacity() + interface_atoms.capacity() +
-                               moment_count.capacity()) *
+                               interface_slot.capacity() + moment_count.capacity()) *
            sizeof(int);
-  bytes += static_cast<double>(moments_gathered.capacity()) * sizeof(char);
-  bytes += static_cast<double>(interface_pairs.capacity()) * sizeof(IndexedPair);
-  bytes += static_cast<double>(interface_limited.capacity()) * sizeof(LimitedPair);
+  bytes += static_cast<double>(moments_gathered.capacity() + keeps_atom_energy.capacity()) *
+           sizeof(char);
+  bytes += static_cast<double>(interface_pairs.capacity()) * sizeof(RunPair);
   bytes += static_cast<double>(sums_buffer.capacity()) * sizeof(std::max_align_t);
   bytes += static_cast<double>(pair_j.capacity()) * sizeof(int) +
            static_cast<double>(pair_w.capacity() + pair_dw_over_r.capacity()) * sizeof(double) +
            static_cast<double>(pair_first.capacity()) * sizeof(std::size_t);
-  bytes += static_cast<double>(interface_neighbours.capacity()) * sizeof(int) +
-           static_cast<double>(interface_weights.capacity()) * sizeof(double) +
-           static_cast<double>(interface_weight_start.capacity()) * sizeof(std::size_t);
   bytes += static_cast<double>(cooling_pairs.capacity()) * sizeof(cooling_pairs[0]);
+  bytes += static_cast<double>(pair_rules.capacity()) * sizeof(PairRule);
   return bytes;
 }

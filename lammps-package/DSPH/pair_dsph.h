@@ -141,10 +141,10 @@ class PairDSPH : public Pair {
   std::size_t pair_count;
   // visit(p, i, j) for each of the step's pairs, in their order.
   template <class Visit> void for_each_pair(Visit &&visit) const;
-  // A pair by its index with its i, for the passes over a few of the pairs.
-  struct IndexedPair {
-    std::size_t p;
-    int i;
+  // A pair by its atom's list entry ii and its place in ii's run: pair pair_first[ii] +
+  // offset, atom list->ilist[ii] (8 bytes; an index and an atom would take 16).
+  struct RunPair {
+    int ii, offset;
   };
   bool pair_terms_current;    // built from this step's positions and not yet used by compute
   bigint pair_terms_step;     // the step they were built in
@@ -172,16 +172,20 @@ class PairDSPH : public Pair {
   struct WorkLayout {
     int stress_columns = 0;    // 1 (sigma = -p I everywhere) or 6
     bool corrections = false, artificial_stress = false, cooling = false, shock_factor = false;
+    bool summation = false;              // summed_density
+    bool interface_distances = false;    // interface_distance
     bool operator==(const WorkLayout &o) const
     {
       return stress_columns == o.stress_columns && corrections == o.corrections &&
              artificial_stress == o.artificial_stress && cooling == o.cooling &&
-             shock_factor == o.shock_factor;
+             shock_factor == o.shock_factor && summation == o.summation &&
+             interface_distances == o.interface_distances;
     }
   };
   WorkLayout layout;
   // Bytes of the work arrays held, per local and ghost atom (grow_work_arrays).
   double work_bytes_per_atom = 0.0;
+  int nmax_force = 0;    // local atoms pair_force has room for
 
   int *material;                 // per atom (local + ghost): material index
   double *volume;                // m / rho
@@ -191,12 +195,14 @@ class PairDSPH : public Pair {
   double **stress_over_rho;      // sigma / rho, 6 symmetric components
   double **artificial;           // artificial stress R, 6 symmetric components
   double *spacing;               // V^(1/d), the spacing the volume stands for (artificial stress)
-  double *summed_density;        // sum_density() result before it replaces rho
+  double *summed_density;        // sum_density() result before it replaces rho (summation)
   double **velocity_gradient;    // L(a, b) = d v_a / d x_b, row-major 3 x 3
-  int *own_material;             // 1 where L is DSPH's own-material gradient
-  int *at_interface;             // 1 where a neighbour is of another material
-  double *interface_distance;    // of interface atoms from the interface (0 elsewhere)
-  double **pair_force;           // per local atom: this pair's force
+  char *own_material;            // 1 where L is DSPH's own-material gradient
+  char *at_interface;            // 1 where a neighbour is of another material
+  // Of interface atoms from the interface (0 elsewhere); only where a gradient can be the own
+  // material's with the interface velocity (dsph and adaptive).
+  double *interface_distance;
+  double **pair_force;    // per local atom (nmax_force of them): this pair's force
   // Per atom, 3 x 3 row major: the matrices B of its velocity gradient (grad_i W -> B grad_i W)
   // over its own material (DSPH's at an interface) and over all neighbours (CSPM's).
   double **own_correction;
@@ -225,31 +231,26 @@ class PairDSPH : public Pair {
   double cover_time_step = 0.0;    // the time step cover_shortfalls predicted with
   template <class NextEnergy, class Add>
   void top_up_from_all(const NextEnergy &next_energy, const Add &add);
-  std::vector<double> gap_sums;            // per local atom: the interface-velocity sums (D x D)
-  std::vector<double> all_divergence;      // per local atom: CSPM's div v (density_rate all)
-  std::vector<double> interface_normal;    // per local atom (3), towards other materials
-  std::vector<double> interface_fronts;    // per local atom: own front, other front
-  std::vector<IndexedPair> interface_pairs;    // the pairs with an interface atom
-  // The dissipating pairs' limiters of the interface traction, in pair order.
-  struct LimitedPair {
-    std::size_t p;
-    dsph::InterfaceLimiters limiters;
-  };
-  std::vector<LimitedPair> interface_limited;
+  std::vector<double> all_divergence;    // per local atom: CSPM's div v (density_rate all)
+  // The velocity gradient pass's interface points, only for the local interface atoms (a
+  // small part of the atoms): each one's slot, -1 for the others (per local atom); per slot
+  // the normal (3) towards other materials, the own and the other front (2) and the
+  // interface-velocity sums (D x D).
+  std::vector<int> interface_slot;
+  std::vector<double> interface_normal, interface_fronts, gap_sums;
+  std::vector<RunPair> interface_pairs;     // the pairs with a local interface atom, in order
   bool interface_points_current = false;    // the interface distances are these pairs'
-  template <int D> void find_interface_limiters();
   // Per local atom: the operator sums of the pass that gathered last, of the kind
   // (dimension, fields, sums) it needs (gather_pair_sums).  One buffer for every kind: each
   // pass has read its sums before the next one gathers (the gradient pass's last until the
-  // forces' correction matrices, gradient_moments_fresh).
+  // forces' correction matrices, gradient_moments_fresh).  Between the summation volumes'
+  // first sums and the density's it holds the interface atoms' kernel weights instead
+  // (compute_summation_volumes).
   std::vector<std::max_align_t> sums_buffer;
   template <class Sum> Sum *sums_room(int n);
+  void *buffer_room(std::size_t bytes, bool keep);
   std::vector<int> candidates;
   std::vector<int> interface_atoms;    // local, for the summation volumes
-  // Their neighbours in the support and kernel weights, atom k's from interface_weight_start[k].
-  std::vector<int> interface_neighbours;
-  std::vector<double> interface_weights;
-  std::vector<std::size_t> interface_weight_start;
 
   void grow_work_arrays();
   void destroy_work_arrays();

@@ -101,7 +101,8 @@ PairDSPH::PairDSPH(LAMMPS *lmp) :
   // no forces: the virial is tallied per pair, not by fdotr.
   no_virial_fdotr_compute = 1;
   // The largest stage: the state with the viscosity switch's factor and the interface
-  // traction's inputs (21; the two correction matrices and the flags take 19).
+  // traction's inputs (21; the two D x D correction matrices and the flags take 2 D^2 + 1,
+  // 19 in 3D).
   comm_forward = 21;
 }
 
@@ -655,13 +656,17 @@ void PairDSPH::grow_work_arrays()
   create_doubles(inverse_density, "dsph:inverse_density");
   create_columns(stress_over_rho, layout.stress_columns, "dsph:stress_over_rho");
   if (layout.summation) create_doubles(summed_density, "dsph:summed_density");
-  create_columns(velocity_gradient, 9, "dsph:velocity_gradient");
+  // D x D: in 2D the third row and column of L are zero (velocity_gradient_in).
+  create_columns(velocity_gradient, domain->dimension * domain->dimension,
+                 "dsph:velocity_gradient");
   create_flags(own_material, "dsph:own_material");
   create_flags(at_interface, "dsph:at_interface");
   if (layout.interface_distances) create_doubles(interface_distance, "dsph:interface_distance");
   if (layout.corrections) {
-    create_columns(own_correction, 9, "dsph:own_correction");
-    create_columns(all_correction, 9, "dsph:all_correction");
+    // D x D: in 2D the third row and column would only ever hold the identity's.
+    const int block = domain->dimension * domain->dimension;
+    create_columns(own_correction, block, "dsph:own_correction");
+    create_columns(all_correction, block, "dsph:all_correction");
   }
   if (layout.artificial_stress) {
     create_columns(artificial, 6, "dsph:artificial");
@@ -1198,6 +1203,7 @@ template <int D, unsigned Sums> void PairDSPH::velocity_gradient_in()
 {
   using Sum = dsph::ParticleSums<D, D, Sums>;
   using VecD = Eigen::Matrix<double, D, 1>;
+  using Block = Eigen::Matrix<double, D, D, Eigen::RowMajor>;    // velocity_gradient's layout
   double **x = atom->x;
   double **v = atom->v;
   const double *rho = atom->rho;
@@ -1216,14 +1222,14 @@ template <int D, unsigned Sums> void PairDSPH::velocity_gradient_in()
   if (all_divergence_wanted) grow_exactly(all_divergence, atom->nlocal);
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
+    Eigen::Map<Block> L(velocity_gradient[i]);
     L.setZero();
     bool interface, fallback, own;
     if (interface_method == dsph::Method::isph) {
       // Galilean invariant: sum (v_j - v_i) grad W V (the stock continuity form).  The
       // static contract's sum v_j grad W V would give a body in uniform motion a density
       // rate at its free surfaces.
-      L.template topLeftCorner<D, D>() = (sums[i].same.dg + sums[i].foreign.dg).transpose();
+      L = (sums[i].same.dg + sums[i].foreign.dg).transpose();
       interface = sums[i].foreign.count > 0;
       fallback = own = false;
     } else if (interface_method == dsph::Method::adaptive && sums[i].foreign.count > 0) {
@@ -1231,15 +1237,16 @@ template <int D, unsigned Sums> void PairDSPH::velocity_gradient_in()
       const int jnum = gather_candidates(i);
       const dsph::VelocityGradient gradient = dsph::approximate_velocity_gradient(
           kernel, interface_method, view, v[0], i, candidates.data(), jnum, -1, jump_threshold);
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) L(a, b) = gradient.L[a][b];
+      // Its rows and columns beyond D are zero.
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) L(a, b) = gradient.L[a][b];
       interface = gradient.interface;
       fallback = gradient.fallback;
       own = gradient.own_material;
     } else {
       const dsph::FieldsResult<D, D> gradient = sums[i].finish(interface_method, velocity_of(i));
       // grad(a, c) = d v_c / d x_a, so L = grad^T.
-      L.template topLeftCorner<D, D>() = gradient.grad.transpose();
+      L = gradient.grad.transpose();
       interface = gradient.interface;
       fallback = gradient.fallback;
       own = gradient.own_material;
@@ -1263,7 +1270,9 @@ template <int D, unsigned Sums> void PairDSPH::velocity_gradient_in()
   double max_strain_rate = 0.0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
+    // The outputs and switches take L as 3 x 3, zero beyond D (as the gradient operators give).
+    Eigen::Matrix3d L = Eigen::Matrix3d::Zero();
+    L.template topLeftCorner<D, D>() = Eigen::Map<const Block>(velocity_gradient[i]);
     const Eigen::Matrix3d Dij = 0.5 * (L + L.transpose());
     double *state = fix->state[i];
     dsph::symmetric_to_voigt(Dij, state + FixDSPH::STRAIN_RATE);
@@ -1344,16 +1353,15 @@ template <int D> void PairDSPH::compute_in()
   // gives the pair (CSPM's M^-1, isph's identity), so that the pair force is the adjoint of
   // the two gradients and each side's share of the work is its own stress's power on its
   // own strain rate.
-  using Row = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+  // The correction matrices are stored D x D, row major (grow_work_arrays).
+  using Block = Eigen::Matrix<double, D, D, Eigen::RowMajor>;
   // The matrix i's gradient applies to grad_i W_ij, times grad_w: its own material's (DSPH
   // at an interface), DSPH's interface-velocity weight of the raw velocities through all
   // neighbours' for a foreign pair, CSPM's over all neighbours otherwise (isph: I).
   const auto gradient_of = [&](int i, int j, const VecD &grad_w) -> VecD {
     if (interface_method == dsph::Method::isph) return grad_w;    // its difference sum
-    if (material[i] == material[j])
-      return Eigen::Map<const Row>(own_correction[i]).template topLeftCorner<D, D>() * grad_w;
-    const VecD through_all =
-        Eigen::Map<const Row>(all_correction[i]).template topLeftCorner<D, D>() * grad_w;
+    if (material[i] == material[j]) return Eigen::Map<const Block>(own_correction[i]) * grad_w;
+    const VecD through_all = Eigen::Map<const Block>(all_correction[i]) * grad_w;
     if (!own_material[i] || !interface_velocity || in_contact(i, j)) return through_all;
     return dsph::interface_gap_weight(rho[i] * sound_speed[i], rho[j] * sound_speed[j],
                                       interface_distance[i], interface_distance[j]) *
@@ -1824,7 +1832,8 @@ template <int D> void PairDSPH::compute_corrections()
 {
   using MatD = Eigen::Matrix<double, D, D>;
   using VecD = Eigen::Matrix<double, D, 1>;
-  using Row = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+  // own_correction and all_correction hold D x D, row major (grow_work_arrays).
+  using Block = Eigen::Matrix<double, D, D, Eigen::RowMajor>;
   double **x = atom->x;
   const int nlocal = atom->nlocal;
   grow_exactly(moment_count, 2 * static_cast<std::size_t>(nlocal));
@@ -1840,8 +1849,8 @@ template <int D> void PairDSPH::compute_corrections()
           ? std::launder(reinterpret_cast<const GradientSums *>(sums_buffer.data()))
           : nullptr;
   for (int i = 0; i < nlocal; ++i) {
-    Eigen::Map<Row>(own_correction[i]).setZero();
-    Eigen::Map<Row>(all_correction[i]).setZero();
+    Eigen::Map<Block>(own_correction[i]).setZero();
+    Eigen::Map<Block>(all_correction[i]).setZero();
     moments_gathered[i] = !gradient_sums || gradient_sums[i].foreign.count > 0;
     if (moments_gathered[i]) {
       moment_count[2 * i] = moment_count[2 * i + 1] = 1;    // the atom itself
@@ -1849,7 +1858,9 @@ template <int D> void PairDSPH::compute_corrections()
     }
     // Its own moment is unused: own_material needs a neighbour of another material.
     const typename GradientSums::Set &all = gradient_sums[i].same;
-    Eigen::Map<Row>(all_correction[i]).template topLeftCorner<D, D>() = all.moment;
+    // Named: `Eigen::Map<Block>(all_correction[i]) = ...` would parse as a declaration.
+    Eigen::Map<Block> all_moment(all_correction[i]);
+    all_moment = all.moment;
     moment_count[2 * i] = moment_count[2 * i + 1] = all.count;
   }
   // The moments sum_j grad_i W_ij V_j (x_j - x_i)^T, over the own material (in
@@ -1864,10 +1875,10 @@ template <int D> void PairDSPH::compute_corrections()
     // grad_j W_ji V_i (x_i - x_j)^T = grad_i W_ij V_i (x_j - x_i)^T: the same form.
     const auto add_to = [&](int k, double volume_other) {
       const MatD term = (grad_i * volume_other) * xji.transpose();
-      Eigen::Map<Row>(all_correction[k]).template topLeftCorner<D, D>() += term;
+      Eigen::Map<Block>(all_correction[k]) += term;
       ++moment_count[2 * k + 1];
       if (!same || !own_material[k]) return;
-      Eigen::Map<Row>(own_correction[k]).template topLeftCorner<D, D>() += term;
+      Eigen::Map<Block>(own_correction[k]) += term;
       ++moment_count[2 * k];
     };
     if (to_i) add_to(i, volume[j]);
@@ -1884,19 +1895,18 @@ template <int D> void PairDSPH::compute_corrections()
     });
   }
   for (int i = 0; i < nlocal; ++i) {
-    Eigen::Map<Row> own_b(own_correction[i]), all_b(all_correction[i]);
-    const MatD own_moment = own_b.template topLeftCorner<D, D>();
-    const MatD all_moment = all_b.template topLeftCorner<D, D>();
+    Eigen::Map<Block> own_b(own_correction[i]), all_b(all_correction[i]);
+    const MatD own_moment = own_b;
+    const MatD all_moment = all_b;
     own_b.setIdentity();
     all_b.setIdentity();
-    if (dsph::is_solvable<D>(all_moment, moment_count[2 * i + 1]))
-      all_b.template topLeftCorner<D, D>() = all_moment.inverse();
+    if (dsph::is_solvable<D>(all_moment, moment_count[2 * i + 1])) all_b = all_moment.inverse();
     own_b = all_b;
     if (own_material[i] && dsph::is_solvable<D>(own_moment, moment_count[2 * i]))
-      own_b.template topLeftCorner<D, D>() = own_moment.inverse();
+      own_b = own_moment.inverse();
   }
   comm_stage = CommStage::CORRECTION;
-  comm->forward_comm(this, 19);
+  comm->forward_comm(this, 2 * D * D + 1);    // the two matrices and the flags
   comm_stage = CommStage::STATE;
 }
 
@@ -2009,14 +2019,14 @@ void PairDSPH::add_interface_velocity(const Sum *sums, bool any_own_material)
   }
   // Ghosts need their owners' gradients and distances.
   comm_stage = CommStage::GRADIENT;
-  comm->forward_comm(this, 10);
+  comm->forward_comm(this, D * D + 1);
   comm_stage = CommStage::STATE;
 
   const auto side_of = [&](int i) {
     dsph::InterfaceSide<D> side;
     for (int a = 0; a < D; ++a) {
       side.velocity(a) = v[i][a];
-      for (int b = 0; b < D; ++b) side.gradient(a, b) = velocity_gradient[i][3 * a + b];
+      for (int b = 0; b < D; ++b) side.gradient(a, b) = velocity_gradient[i][D * a + b];
     }
     side.impedance = rho[i] * sound_speed[i];
     side.distance = interface_distance[i];
@@ -2067,8 +2077,8 @@ void PairDSPH::add_interface_velocity(const Sum *sums, bool any_own_material)
       // The sums hold grad(a, c) = d v_c / d x_a; L is its transpose.
       const MatD correction =
           moment.inverse() * Eigen::Map<const MatD>(&gap_sums[D * D * slot_of(i)]);
-      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> L(velocity_gradient[i]);
-      L.template topLeftCorner<D, D>() += correction.transpose();
+      Eigen::Map<Eigen::Matrix<double, D, D, Eigen::RowMajor>> L(velocity_gradient[i]);
+      L += correction.transpose();
     }
   }
 }
@@ -2117,17 +2127,19 @@ int PairDSPH::pack_forward_comm(int n, int *list_, double *buf, int pbc_flag, in
     return m;
   }
   if (comm_stage == CommStage::CORRECTION) {
+    const int block = domain->dimension * domain->dimension;    // D x D each
     for (int k = 0; k < n; ++k) {
       const int j = list_[k];
-      for (int c = 0; c < 9; ++c) buf[m++] = own_correction[j][c];
-      for (int c = 0; c < 9; ++c) buf[m++] = all_correction[j][c];
+      for (int c = 0; c < block; ++c) buf[m++] = own_correction[j][c];
+      for (int c = 0; c < block; ++c) buf[m++] = all_correction[j][c];
       buf[m++] = own_material[j] + 2 * at_interface[j];
     }
     return m;
   }
   if (comm_stage == CommStage::GRADIENT) {
+    const int block = domain->dimension * domain->dimension;    // L is D x D
     for (int k = 0; k < n; ++k) {
-      for (int c = 0; c < 9; ++c) buf[m++] = velocity_gradient[list_[k]][c];
+      for (int c = 0; c < block; ++c) buf[m++] = velocity_gradient[list_[k]][c];
       buf[m++] = interface_distance[list_[k]];
     }
     return m;
@@ -2176,9 +2188,10 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
     return;
   }
   if (comm_stage == CommStage::CORRECTION) {
+    const int block = domain->dimension * domain->dimension;    // D x D each
     for (int i = first; i < first + n; ++i) {
-      for (int c = 0; c < 9; ++c) own_correction[i][c] = buf[m++];
-      for (int c = 0; c < 9; ++c) all_correction[i][c] = buf[m++];
+      for (int c = 0; c < block; ++c) own_correction[i][c] = buf[m++];
+      for (int c = 0; c < block; ++c) all_correction[i][c] = buf[m++];
       const int flags = static_cast<int>(buf[m++]);
       own_material[i] = flags & 1;
       at_interface[i] = flags >> 1;
@@ -2186,8 +2199,9 @@ void PairDSPH::unpack_forward_comm(int n, int first, double *buf)
     return;
   }
   if (comm_stage == CommStage::GRADIENT) {
+    const int block = domain->dimension * domain->dimension;    // L is D x D
     for (int i = first; i < first + n; ++i) {
-      for (int c = 0; c < 9; ++c) velocity_gradient[i][c] = buf[m++];
+      for (int c = 0; c < block; ++c) velocity_gradient[i][c] = buf[m++];
       interface_distance[i] = buf[m++];
     }
     return;

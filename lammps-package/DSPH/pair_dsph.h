@@ -196,15 +196,16 @@ class PairDSPH : public Pair {
   double **artificial;           // artificial stress R, 6 symmetric components
   double *spacing;               // V^(1/d), the spacing the volume stands for (artificial stress)
   double *summed_density;        // sum_density() result before it replaces rho (summation)
-  double **velocity_gradient;    // L(a, b) = d v_a / d x_b, row-major 3 x 3
+  double **velocity_gradient;    // L(a, b) = d v_a / d x_b, row-major D x D
   char *own_material;            // 1 where L is DSPH's own-material gradient
   char *at_interface;            // 1 where a neighbour is of another material
   // Of interface atoms from the interface (0 elsewhere); only where a gradient can be the own
   // material's with the interface velocity (dsph and adaptive).
   double *interface_distance;
   double **pair_force;    // per local atom (nmax_force of them): this pair's force
-  // Per atom, 3 x 3 row major: the matrices B of its velocity gradient (grad_i W -> B grad_i W)
-  // over its own material (DSPH's at an interface) and over all neighbours (CSPM's).
+  // Per atom, D x D row major (4 values in 2D, 9 in 3D): the matrices B of its velocity
+  // gradient (grad_i W -> B grad_i W) over its own material (DSPH's at an interface) and over
+  // all neighbours (CSPM's).
   double **own_correction;
   double **all_correction;
   // Interface pairs' cooling (work_split afford, dsph and adaptive): per atom (local + ghost)

@@ -18,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-from lammps_output import last_lines, thermo_rows  # noqa: E402
+from lammps_output import key_values, last_lines, thermo_rows  # noqa: E402
 from markdown_table import write_table  # noqa: E402
 
 FOOT_AXI = 9.206    # Abaqus CAX4R, 10 x 36 elements (mm)
@@ -49,10 +49,9 @@ def read_fe(path):
 def read_sph(path):
     """Time (us) and foot radius (mm) from the thermo rows; the spacing from the closing line."""
     rows = thermo_rows(path, THERMO_COLUMNS)
-    closing = last_lines(path, "taylor-bar:").get("taylor-bar:", [])
-    if "dx" not in closing:
+    words = key_values(last_lines(path, "taylor-bar:").get("taylor-bar:", [])[1:])
+    if "dx" not in words:
         return rows[:, 1] * 1e6, rows[:, 7] * 1e3, None
-    words = dict(zip(closing[1::2], closing[2::2]))
     # the thermo rows come every 100 steps; the closing line is the end itself
     times = np.append(rows[:, 1], float(words["time"])) * 1e6
     feet = np.append(rows[:, 7], float(words["foot_radius"])) * 1e3

@@ -20,7 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-from lammps_output import snapshots  # noqa: E402
+from lammps_output import key_values, last_lines, snapshots  # noqa: E402
 from markdown_table import write_table  # noqa: E402
 
 TIMES = (24e-6, 36e-6, 48e-6, 60e-6)
@@ -54,12 +54,8 @@ def hoop_parts(snap, dx):
 def spacing_of(path):
     """dx from the run's log beside the dump (its closing line), or None."""
     log = path[:-len(".dump")] + ".log"
-    if os.path.exists(log):
-        for line in open(log):
-            if line.startswith("taylor-bar:"):
-                words = line.split()
-                return float(words[words.index("dx") + 1])
-    return None
+    words = key_values(last_lines(log, "taylor-bar:").get("taylor-bar:", [])[1:])
+    return float(words["dx"]) if "dx" in words else None
 
 
 def main():

@@ -1082,14 +1082,14 @@ template <int D> void PairDSPH::compute_summation_volumes(const dsph::CubicSplin
   const auto int_bytes = [](int count) {
     return whole_doubles((static_cast<std::size_t>(count) + 1) * sizeof(int));
   };
+  const auto block_bytes = [&](int count) {
+    return int_bytes(count) + static_cast<std::size_t>(count) * sizeof(double);
+  };
   std::size_t used = 0;
   for (const int i : interface_atoms) {
     const int jnum = gather_candidates(i);
     // Room for all candidates; the weights then move down behind the neighbours kept.
-    char *block =
-        static_cast<char *>(buffer_room(
-            used + int_bytes(jnum) + static_cast<std::size_t>(jnum) * sizeof(double), true)) +
-        used;
+    char *block = static_cast<char *>(buffer_room(used + block_bytes(jnum), true)) + used;
     int *header = reinterpret_cast<int *>(block);
     double *weights = reinterpret_cast<double *>(block + int_bytes(jnum));
     const int count = dsph::supported_weights(kernel, atom->x[0], i, candidates.data(), jnum,
@@ -1097,7 +1097,7 @@ template <int D> void PairDSPH::compute_summation_volumes(const dsph::CubicSplin
     header[0] = count;
     std::memmove(block + int_bytes(count), weights,
                  static_cast<std::size_t>(count) * sizeof(double));
-    used += int_bytes(count) + static_cast<std::size_t>(count) * sizeof(double);
+    used += block_bytes(count);
   }
   const double self_weight = kernel.value(0.0);
   const char *blocks = reinterpret_cast<const char *>(sums_buffer.data());
@@ -1109,7 +1109,7 @@ template <int D> void PairDSPH::compute_summation_volumes(const dsph::CubicSplin
       const double *weights = reinterpret_cast<const double *>(blocks + at + int_bytes(count));
       summed_density[i] =
           dsph::own_material_volume(geometry, i, header + 1, weights, count, self_weight);
-      at += int_bytes(count) + static_cast<std::size_t>(count) * sizeof(double);
+      at += block_bytes(count);
     }
     for (const int i : interface_atoms) volume[i] = summed_density[i];
     forward_volumes();

@@ -60,8 +60,8 @@ for mesh in "10 36" "20 72" "40 144"; do
   set -- $mesh
   echo "finite elements: $1 x $2"
   # a mesh whose corner element turns inside out ends there (exit status 1): its reports
-  # up to that time are kept
-  "$fe" --nr "$1" --nz "$2" --every 4 > "fe-$1x$2.txt" 2> "fe-$1x$2.err" || true
+  # up to that time are kept; any other failure stops the example
+  "$fe" --nr "$1" --nz "$2" --every 4 > "fe-$1x$2.txt" 2> "fe-$1x$2.err" || [ $? -eq 1 ]
   fe_outputs+=("fe-$1x$2.txt")
 done
 /usr/bin/python3 "$here/fe_compare.py" "$DSPH_OUT" --fe "${fe_outputs[@]}" \
